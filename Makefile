@@ -1,0 +1,114 @@
+# Build, test and run cobot_safety from a plain clone: no ROS install, no
+# setup.bash. Everything goes into .venv: the ROS 2 Jazzy wheels from PyPI,
+# the other pinned dependencies, cobot_msgs built from msg_defs/ with cmake,
+# and this project as an editable install.
+#
+# Every step leaves a stamp file in .venv that is newer than the inputs it was
+# made from, so a second `make setup` does nothing and `make -q setup` is true.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+.DELETE_ON_ERROR:
+
+# CPython 3.11 is the only version all pinned wheels exist for (see README).
+# Take python3 if it is 3.11, else python3.11 if it is on PATH.
+PYTHON ?= $(shell for p in python3 python3.11; do \
+    if command -v $$p >/dev/null 2>&1 && \
+       $$p -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null; \
+    then echo $$p; exit 0; fi; done; echo python3)
+# Which interpreter the venv is made from: a different one makes a new venv.
+PYTHON_ID := $(shell $(PYTHON) -c 'import hashlib, sys; \
+    print(hashlib.sha1((sys.executable + sys.version).encode()).hexdigest()[:12])' \
+    2>/dev/null || echo missing)
+
+VENV := .venv
+VENV_ABS := $(CURDIR)/$(VENV)
+VENV_PY := $(VENV)/bin/python
+PIP := $(VENV_PY) -m pip --disable-pip-version-check --no-input
+JOBS := $(shell nproc 2>/dev/null || echo 2)
+MSG_BUILD := build/cobot_msgs
+
+VENV_STAMP := $(VENV)/.stamp-venv-$(PYTHON_ID)
+DEPS_STAMP := $(VENV)/.stamp-deps
+MSGS_STAMP := $(VENV)/.stamp-msgs
+PROJECT_STAMP := $(VENV)/.stamp-project
+
+# The msg directory itself is an input: adding or removing a .msg changes it.
+MSG_INPUTS := msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg \
+    $(wildcard msg_defs/msg/*.msg)
+
+.PHONY: help setup test run lint lock clean distclean
+
+help:
+	@echo "make setup      create $(VENV) with everything pinned, build cobot_msgs into it"
+	@echo "make test       setup, then run the test suite (pytest test/)"
+	@echo "make run        setup, then run the demo node graph (ARGS='--duration 10' to change it)"
+	@echo "make lint       setup, then ruff check"
+	@echo "make lock       regenerate requirements-lock.txt from requirements.txt in a scratch venv"
+	@echo "make clean      remove build/ and the setup stamps (forces a re-install, keeps downloads)"
+	@echo "make distclean  remove build/ and $(VENV)"
+
+setup: $(VENV_STAMP) $(DEPS_STAMP) $(MSGS_STAMP) $(PROJECT_STAMP)
+
+$(VENV_STAMP):
+	@if ! command -v $(PYTHON) >/dev/null 2>&1; then \
+	  echo "error: expected a Python 3.11 interpreter, found no '$(PYTHON)' on PATH." >&2; \
+	  echo "       Install CPython 3.11 or run: make PYTHON=/path/to/python3.11 setup" >&2; exit 1; fi
+	@found=$$($(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])'); \
+	if [ "$$found" != "3.11" ]; then \
+	  echo "error: expected CPython 3.11, found $$found ('$(PYTHON)')." >&2; \
+	  echo "       stormpy 2.0.0 has no wheel for 3.10 and pybullet 3.2.7 none for 3.12." >&2; \
+	  echo "       Install CPython 3.11 or run: make PYTHON=/path/to/python3.11 setup" >&2; exit 1; fi
+	@for tool in cmake cc c++; do command -v $$tool >/dev/null 2>&1 || { \
+	  echo "error: expected '$$tool' on PATH to build msg_defs/, found none." >&2; exit 1; }; done
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	touch $@
+
+$(DEPS_STAMP): $(VENV_STAMP) requirements.txt requirements-lock.txt
+	$(PIP) install -q -c requirements-lock.txt setuptools
+	$(PIP) install -q --no-build-isolation -r requirements.txt -c requirements-lock.txt
+	touch $@
+
+# A fresh build directory every time: the build is short, and a stale
+# CMakeCache.txt breaks when the checkout moves. Files installed by the previous
+# build are removed first, so a deleted .msg does not linger in the venv.
+$(MSGS_STAMP): $(DEPS_STAMP) $(MSG_INPUTS)
+	if [ -f $(MSG_BUILD)/install_manifest.txt ]; then \
+	  xargs -d '\n' rm -f < $(MSG_BUILD)/install_manifest.txt; fi
+	rm -rf $(MSG_BUILD)
+	mkdir -p $(dir $(MSG_BUILD))
+	AMENT_PREFIX_PATH=$(VENV_ABS) CMAKE_PREFIX_PATH=$(VENV_ABS) cmake -S msg_defs -B $(MSG_BUILD) \
+	  -DCMAKE_INSTALL_PREFIX=$(VENV_ABS) -DPython3_EXECUTABLE=$(VENV_ABS)/bin/python \
+	  -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=Release > $(MSG_BUILD).configure.log 2>&1 \
+	  || { cat $(MSG_BUILD).configure.log >&2; exit 1; }
+	cmake --build $(MSG_BUILD) --parallel $(JOBS) > $(MSG_BUILD).build.log 2>&1 \
+	  || { tail -n 60 $(MSG_BUILD).build.log >&2; exit 1; }
+	cmake --install $(MSG_BUILD) > $(MSG_BUILD).install.log 2>&1 \
+	  || { cat $(MSG_BUILD).install.log >&2; exit 1; }
+	$(VENV_PY) -c 'import cobot_msgs.msg'
+	touch $@
+
+$(PROJECT_STAMP): $(DEPS_STAMP) setup.py package.xml requirements.txt
+	$(PIP) install -q --no-build-isolation --no-deps -e .
+	touch $@
+
+test: setup
+	$(VENV_PY) -m pytest test
+
+run: setup
+	$(VENV_PY) -m cobot_safety.run_graph $(ARGS)
+
+lint: setup
+	$(VENV)/bin/ruff check .
+
+lock: $(VENV_STAMP)
+	$(VENV_PY) tools/lock_requirements.py --python $(PYTHON) \
+	  --requirements requirements.txt --output requirements-lock.txt
+
+clean:
+	rm -rf build $(VENV)/.stamp-*
+
+distclean:
+	rm -rf build $(VENV)
