@@ -1,0 +1,123 @@
+"""The integer encodings shared by the risk model, the policy table and the
+cobot_msgs interfaces.
+
+They live here, free of ROS, so that pure cores (model, synthesis, controller
+lookup, trace checking) use the same numbers the messages carry. A test checks
+that every constant in msg_defs/ matches these values.
+"""
+
+from __future__ import annotations
+
+from enum import IntEnum
+
+
+class Activity(IntEnum):
+    """Activity of the robot arm or the welder (ActivityStatus, *ModeRequest)."""
+
+    OFF = 0
+    IDLE = 1
+    EXCH_WRKP = 2
+    WELDING = 3
+
+
+class SafetyMode(IntEnum):
+    """Safety mode enforced on the robot (SafetyModeRequest, RiskState)."""
+
+    NORMAL = 0
+    HGUID = 1
+    SSMON = 2
+    PFLIM = 3
+    SRMST = 4
+    STOPPED = 5
+
+
+class FactorPhase(IntEnum):
+    """Phase of a risk factor (RiskState.phases)."""
+
+    INACT = 0
+    ACT = 1
+    MIT1 = 2
+    MIT2 = 3
+    MIT = 4
+    RES = 5
+    MIS = 6
+
+
+class Region(IntEnum):
+    """Region of the cell a body is in (RegionEvent); leaving one means IN_CELL."""
+
+    AT_TABLE = 0
+    SHARED_TBL = 1
+    IN_CELL = 2
+    AT_WELD_SPOT = 3
+
+
+class DistanceClass(IntEnum):
+    """Range finder classification (DistanceMeasurement.classification)."""
+
+    FAR = 0
+    NEAR = 1
+    CLOSE = 2
+
+
+class NotificationChannel(IntEnum):
+    """Where an operator notification is shown (OperatorNotification.channel)."""
+
+    CELL = 0
+    WORKBENCH = 1
+
+
+class NotificationSignal(IntEnum):
+    """What an operator notification says (OperatorNotification.signal)."""
+
+    OK = 0
+    LEAVE_AREA = 1
+    RESET_CTR = 2
+
+
+class AccidentKind(IntEnum):
+    """Kind of accident observed in the twin (AccidentEvent.kind)."""
+
+    RC = 0
+    RT = 1
+    WS = 2
+
+
+DEFAULT_NEAR_THRESHOLD_M = 2.0
+DEFAULT_CLOSE_THRESHOLD_M = 0.5
+
+# Which enumeration each cobot_msgs message carries as named uint8 constants.
+MESSAGE_CONSTANTS: dict[str, tuple[type[IntEnum], ...]] = {
+    "DistanceMeasurement": (DistanceClass,),
+    "LightGateTrigger": (),
+    "ActivityStatus": (Activity,),
+    "RegionEvent": (Region,),
+    "RobotModeRequest": (Activity,),
+    "WelderModeRequest": (Activity,),
+    "SafetyModeRequest": (SafetyMode,),
+    "OperatorNotification": (NotificationChannel, NotificationSignal),
+    "RiskState": (FactorPhase,),
+    "AccidentEvent": (AccidentKind,),
+}
+
+
+def classify_distance(
+    distance_m: float,
+    near_threshold_m: float = DEFAULT_NEAR_THRESHOLD_M,
+    close_threshold_m: float = DEFAULT_CLOSE_THRESHOLD_M,
+) -> DistanceClass:
+    """Classify a range finder distance the way the original digital twin does:
+    CLOSE at or below the close threshold, NEAR at or below the near threshold,
+    FAR beyond it (and for +inf, i.e. nothing in range)."""
+    if not 0.0 < close_threshold_m < near_threshold_m:
+        raise ValueError(
+            "expected 0 < close_threshold < near_threshold, "
+            f"found close={close_threshold_m} near={near_threshold_m}"
+        )
+    if distance_m != distance_m:  # NaN: no valid return, never silently FAR
+        raise ValueError("expected a distance in metres, found NaN")
+    if distance_m <= close_threshold_m:
+        return DistanceClass.CLOSE
+    if distance_m <= near_threshold_m:
+        return DistanceClass.NEAR
+    return DistanceClass.FAR

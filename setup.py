@@ -1,0 +1,50 @@
+"""Installs cobot_safety and cobot_twin (ament_python layout).
+
+install_requires is read from requirements.txt, the one place where the
+dependency versions are pinned; the Makefile installs the same file. The
+cobot_msgs interfaces are not a pip dependency: `make setup` builds them from
+msg_defs/ with cmake into the same prefix.
+"""
+
+from pathlib import Path
+
+from setuptools import find_packages, setup
+
+HERE = Path(__file__).resolve().parent
+PACKAGE = "cobot_safety"
+
+
+def pinned_requirements() -> list[str]:
+    """The requirement lines of requirements.txt, without comments."""
+    lines = (HERE / "requirements.txt").read_text().splitlines()
+    return [line.split("#", 1)[0].strip() for line in lines if line.split("#", 1)[0].strip()]
+
+
+setup(
+    name=PACKAGE,
+    version="0.1.0",
+    description="Verified optimal safety controllers for a human-robot collaboration cell, on ROS 2",
+    packages=find_packages(
+        include=["cobot_safety", "cobot_safety.*", "cobot_twin", "cobot_twin.*"]
+    ),
+    include_package_data=True,
+    package_data={"": ["*.yaml", "*.urdf", "*.json", "*.pm", "*.props"]},
+    # ament_python conventions: the package marker in the ament index and the
+    # manifest in share/, so ament_index_python finds the package.
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
+        ("share/" + PACKAGE, ["package.xml"]),
+    ],
+    python_requires="==3.11.*",
+    install_requires=pinned_requirements(),
+    zip_safe=False,
+    entry_points={
+        "console_scripts": [
+            "cobot-launch = cobot_safety.launch.cli:main",
+            "cobot-run-graph = cobot_safety.run_graph:main",
+            "cobot-demo-distance-sensor = cobot_safety.demo.distance_sensor:main",
+            "cobot-demo-mode-listener = cobot_safety.demo.mode_listener:main",
+            "cobot-synthesis = cobot_safety.synthesis.__main__:main",
+        ],
+    },
+)
