@@ -1,0 +1,212 @@
+"""The work cell model: a risk model together with its process model, checked as one.
+
+Names flow both ways between the two files (the process refers to factor
+phases and mishap probabilities, the risk model to process variables), so the
+cross-checks live here.  ``load_cell`` is the one entry point the rest of the
+tool chain uses.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from pathlib import Path
+
+from cobot_safety.model.code import Code
+from cobot_safety.model.process import CONTROLLER_TURN, Actor, ProcessModel, load_process
+from cobot_safety.model.risk import PHASES, Factor, Option, RiskModel, load_risk
+
+SAFETY_MODE_VARIABLE = "safmod"
+TURN_VARIABLE = "turn"
+TOKEN_VARIABLE = "token"
+CONTROLLER_ENABLE = "dpSC"
+
+ActivityTuple = tuple[str, ...]  # one activity per controllable actor
+
+
+def decision_name(factor: Factor, kind: str) -> str:
+    """The decision parameter choosing among a factor's ``mit`` or ``res`` options."""
+    return f"dp{factor.name}{kind}"
+
+
+def option_id(factor: Factor, option: Option) -> str:
+    """The constant that names one option's value of its decision parameter."""
+    return f"{factor.name}{option.name}"
+
+
+@dataclass(frozen=True)
+class Cell:
+    risk: RiskModel
+    process: ProcessModel
+
+    # -- derived structure ---------------------------------------------------
+    @property
+    def factors(self) -> tuple[Factor, ...]:
+        return self.risk.factors
+
+    @property
+    def controllable(self) -> list[Actor]:
+        return self.process.controllable_actors
+
+    def activity_tuples(self) -> list[ActivityTuple]:
+        """All combinations of activities the controllable actors can be in (T_Sa)."""
+        return list(itertools.product(*(a.valid_activities for a in self.controllable)))
+
+    def expand_relevance(self, names: tuple[str, ...]) -> set[str]:
+        """Activities named directly or through one of their groups."""
+        return {a.name for a in self.risk.activities if a.name in names or set(a.groups) & set(names)}
+
+    def tuples_for(self, factor: Factor) -> list[ActivityTuple]:
+        """Activity tuples in which ``factor`` is relevant: some actor is in a relevant activity."""
+        relevant = self.expand_relevance(factor.relevant_in)
+        return [t for t in self.activity_tuples() if relevant & set(t)]
+
+    def decisions(self) -> dict[str, tuple[str, ...]]:
+        """Decision parameter -> option ids, in encoding order."""
+        result: dict[str, tuple[str, ...]] = {}
+        for f in self.factors:
+            result[decision_name(f, "mit")] = tuple(option_id(f, o) for o in f.mitigations)
+            result[decision_name(f, "res")] = tuple(option_id(f, o) for o in f.resumptions)
+        return result
+
+    def generated_formulas(self) -> set[str]:
+        names = {"OCE", "RCE", "CE", "MISHAP", "ACCIDENT", "CYCLEEND", "TURN_S", "OK_S"}
+        for f in self.factors:
+            names |= {f"CE_{f.name}", f"RCE_{f.name}", f"MCE_{f.name}", f"prMis{f.name}", f"REWGUARD_{f.name}"}
+        for d in self.process.domains:
+            names |= {f"TURN_{d}", f"OK_{d}"}
+        return names
+
+    def state_variables(self) -> set[str]:
+        names = {TURN_VARIABLE, TOKEN_VARIABLE, SAFETY_MODE_VARIABLE}
+        names |= {a.activity_variable for a in self.process.actors.values()}
+        names |= {f.phase for f in self.factors}
+        return names | set(self.process.variables)
+
+    def value_names(self) -> set[str]:
+        """Constants of the generated model: enumerations, encodings and parameters."""
+        names = set(self.risk.activity_names) | set(self.risk.safety_modes) | set(PHASES)
+        names |= {"ag", CONTROLLER_TURN, *self.process.domains, *self.process.actors}
+        names |= set(self.risk.rewards.levels) | set(self.process.enum_values)
+        names |= set(self.process.constants) | set(self.process.parameters)
+        names |= {CONTROLLER_ENABLE, *self.decisions()}
+        names |= {oid for ids in self.decisions().values() for oid in ids}
+        return names
+
+    def scope(self) -> set[str]:
+        return self.state_variables() | self.value_names() | set(self.risk.predicates) | self.generated_formulas()
+
+    def variable_range(self, name: str) -> tuple[int, int]:
+        if name in self.process.variables:
+            v = self.process.variables[name]
+            return v.low, v.high
+        if name == SAFETY_MODE_VARIABLE:
+            return 0, len(self.risk.safety_modes) - 1
+        if any(a.activity_variable == name for a in self.process.actors.values()):
+            return 0, len(self.risk.activities) - 1
+        raise KeyError(name)
+
+
+def _check_unique(cell: Cell) -> None:
+    seen: dict[str, str] = {}
+    groups = [
+        ("state variable", cell.state_variables()),
+        ("predicate", set(cell.risk.predicates)),
+        ("model constant", set(cell.process.constants) | set(cell.process.parameters)),
+        ("enumeration value", set(cell.process.enum_values)),
+        ("activity", set(cell.risk.activity_names)),
+        ("safety mode", set(cell.risk.safety_modes)),
+        ("generated formula", cell.generated_formulas()),
+    ]
+    for kind, names in groups:
+        for name in names:
+            if name in seen and seen[name] != kind:
+                raise cell.risk.interface.origin.error(
+                    "distinct names for variables, predicates, constants and values",
+                    f"{name!r} is both a {seen[name]} and a {kind}",
+                )
+            seen[name] = kind
+
+
+def _check_actors(cell: Cell) -> None:
+    activities = set(cell.risk.activity_names)
+    for actor in cell.process.actors.values():
+        for act in (actor.initial_activity, *actor.valid_activities):
+            if act not in activities:
+                raise actor.origin.error("activities of the risk model: " + ", ".join(cell.risk.activity_names), repr(act))
+        if actor.controllable and actor.initial_activity not in actor.valid_activities:
+            raise actor.origin.error("an initial activity among the valid ones", repr(actor.initial_activity))
+    if not cell.controllable:
+        raise cell.risk.interface.origin.error("at least one controllable actor in the process", "none")
+
+
+def _check_codes(cell: Cell) -> None:
+    scope = cell.scope()
+    for name, code in cell.risk.predicates.items():
+        code.check_names(scope - {name}, "variables, constants and other predicates")
+    cell.risk.mishap_escalation.guard.check_names(scope)
+    for f in cell.factors:
+        f.guard.check_names(scope)
+        f.detector.guard.check_names(scope)
+        if f.detector.sensor not in cell.state_variables():
+            raise f.origin.error("a state variable as the detector's sensor", repr(f.detector.sensor))
+        for option in (*f.mitigations, *f.resumptions):
+            for var, value in option.safety_function:
+                if var not in cell.process.variables:
+                    raise option.origin.error("process variables in the safety function", repr(var))
+                value.check_names(cell.value_names())
+            for code in option.rewards.values():
+                code.check_names(cell.value_names(), "constants and parameters")
+    for command in cell.process.commands:
+        command.guard.check_names(scope)
+        for branch in command.branches:
+            if branch.prob is not None:
+                branch.prob.check_names(scope)
+            for var, value in branch.assign:
+                if var not in cell.state_variables() - {TURN_VARIABLE, TOKEN_VARIABLE}:
+                    raise branch.origin.error("state variables as update targets", repr(var))
+                value.check_names(scope)
+    for constant in cell.process.constants.values():
+        constant.value.check_names(set(cell.process.constants) | set(cell.process.parameters) - {constant.name}, "other constants")
+    for action in cell.risk.rewards.actions.values():
+        if action.prod_guard is not None:
+            action.prod_guard.check_names(scope)
+    for code in cell.risk.interface.sensor_predicates.values():
+        code.check_names(set(cell.risk.interface.monitored) | cell.value_names(), "monitored variables and constants")
+
+
+def _check_references(cell: Cell) -> None:
+    actions = set(cell.process.actions)
+    origin = cell.risk.rewards.origin
+    for name in cell.risk.rewards.actions:
+        if name not in actions:
+            raise origin.error("actions of the process model", f"rewards for unknown action {name!r}")
+    for f in cell.factors:
+        for name in f.mishap.actions:
+            if name not in actions:
+                raise f.origin.error("actions of the process model as mishap actions", repr(name))
+    if cell.risk.mishap_escalation.turn not in cell.process.domains:
+        raise origin.error("a process domain as the mishap escalation turn", repr(cell.risk.mishap_escalation.turn))
+    interface = cell.risk.interface
+    known = cell.state_variables()
+    for var in (*interface.monitored, *interface.controlled, *interface.channels):
+        if var not in known:
+            raise interface.origin.error("state variables in the interface", repr(var))
+    for var in interface.controlled:
+        if var not in interface.monitored:
+            raise interface.origin.error("controlled variables that are also monitored", repr(var))
+
+
+def load_cell(risk_model: Path) -> Cell:
+    """Load a risk model and the process model it names, and check them together."""
+    risk = load_risk(risk_model)
+    process = load_process(risk.process_file)
+    cell = Cell(risk, process)
+    _check_unique(cell)
+    _check_actors(cell)
+    _check_references(cell)
+    _check_codes(cell)
+    return cell
+
+
+__all__ = ["Cell", "Code", "load_cell", "decision_name", "option_id"]
