@@ -1,0 +1,134 @@
+"""Evaluate controller configurations with Storm (paper Sec. 5.2, Table 6, Formula 3).
+
+For each configuration: the rewards accumulated over [0, T] (productivity,
+nuisance, disruption, effort, the risk of each factor and the scaled total
+risk), the probability of finishing the cycle, mishap freedom over the
+non-accident unsafe region, and the model's size.  In the MDP setting rewards
+and probabilities are maxima over the environment's choices and mishap
+freedom is a minimum, as in the paper; in the DTMC setting all are plain.
+
+All requested configurations are evaluated on one model build: the decision
+parameters become constant state variables and every configuration gets its
+own initial state.  Their reachable parts are disjoint, so every figure equals
+that of the configuration's own model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from cobot_safety.model.cell import Cell
+from cobot_safety.synthesis.design_space import describe
+from cobot_safety.synthesis.generator import Configuration, Generator, Setting
+from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+
+REWARDS = ("productivity", "nuisance", "disruption", "effort")
+_REWARD_MODEL = {"productivity": "prod", "nuisance": "nuisance", "disruption": "disruption", "effort": "effort"}
+
+
+def property_suite(cell: Cell, setting: Setting) -> dict[str, str]:
+    """Name -> PCTL formula of every figure, in the setting's quantification."""
+    best, worst = ("max", "max") if setting == "mdp" else ("", "")
+    suite = {name: f'R{{"{model}"}}{best}=? [C<=T]' for name, model in _REWARD_MODEL.items()}
+    for f in cell.factors:
+        suite[f"risk_{f.name}"] = f'R{{"risk_{f.name}"}}{worst}=? [C<=T]'
+    suite["p_finish"] = f'P{best}=? [F "final"]'
+    # Formula (3): P_min [ !MISHAP W SAFE ] = 1 - P_max [ !SAFE U MISHAP ] (MISHAP implies !SAFE).
+    suite["mishap_before_safe"] = f'P{worst}=? [ !"SAFE" U "MISHAP" ]'
+    suite["early_deadlock"] = f'P{worst}=? [ F ("deadlock" & !"FINAL") ]'
+    return suite
+
+
+@dataclass
+class Figures:
+    controller: dict[str, str] | None
+    productivity: float
+    risk: float
+    risk_factors: dict[str, float]
+    nuisance: float
+    disruption: float
+    effort: float
+    p_finish: float
+    mishap_freedom: dict[str, float | None]
+    p_early_deadlock: float
+    hazard_states: int
+    states: int
+    transitions: int
+
+    def to_json(self) -> dict[str, object]:
+        data = asdict(self)
+        factors = data.pop("risk_factors")
+        out: dict[str, object] = {"controller": data.pop("controller"), "productivity": data.pop("productivity"), "risk": data.pop("risk")}
+        out.update({f"risk_{name}": value for name, value in factors.items()})
+        out.update(data)
+        return out
+
+
+def _aggregate(values: np.ndarray) -> dict[str, float | None]:
+    if values.size == 0:
+        return {"min": None, "mean": None, "max": None}
+    return {"min": float(values.min()), "mean": float(values.mean()), "max": float(values.max())}
+
+
+class Evaluator:
+    """Evaluates configurations of one cell under one setting and one set of constants."""
+
+    def __init__(self, cell: Cell, setting: Setting, constants: Mapping[str, float | int] | None = None) -> None:
+        self.cell = cell
+        self.setting = setting
+        self.constants = dict(constants or {})
+        self.generator = Generator(cell)
+
+    def evaluate(self, configurations: Sequence[Configuration]) -> list[Figures]:
+        unique: dict[tuple[int, ...], Configuration] = {}
+        for config in configurations:
+            unique.setdefault(self._key(config), config)
+        family = list(unique.values())
+        model = self.generator.generate(self.setting, self.constants, family=family)
+        built = build(model)
+        suite = property_suite(self.cell, self.setting)
+        values = dict(zip(suite, check_all(built, parse_properties(built, suite.values())), strict=True))
+        rows = built.row_counts()
+        hazard = built.states_with("hazard")
+        initial = built.states_with("init")
+        by_key = {}
+        for i, config in enumerate(family):
+            by_key[self._key(config)] = self._figures(built, config, built.states_with(f"config_{i}"), initial, hazard, values, rows)
+        return [by_key[self._key(c)] for c in configurations]
+
+    def _key(self, config: Configuration) -> tuple[int, ...]:
+        """Configurations with the controller off are all the same model."""
+        if not config.enabled:
+            return (0,)
+        return config.key()
+
+    def _figures(
+        self, built: Built, config: Configuration, part: np.ndarray, initial: np.ndarray,
+        hazard: np.ndarray, values: dict[str, np.ndarray], rows: np.ndarray,
+    ) -> Figures:
+        starts = np.flatnonzero(part & initial)
+        if starts.size != 1:
+            raise RuntimeError(f"expected one initial state per configuration, found {starts.size}")
+        s0 = int(starts[0])
+        risk_factors = {f.name: float(values[f"risk_{f.name}"][s0]) for f in self.cell.factors}
+        scaling = self.cell.risk.rewards.risk_scaling
+        region = part & hazard
+        freedom = 1.0 - values["mishap_before_safe"][region]
+        return Figures(
+            controller=describe(self.cell, config),
+            productivity=float(values["productivity"][s0]),
+            risk=float(sum(scaling[name] * value for name, value in risk_factors.items())),
+            risk_factors=risk_factors,
+            nuisance=float(values["nuisance"][s0]),
+            disruption=float(values["disruption"][s0]),
+            effort=float(values["effort"][s0]),
+            p_finish=float(values["p_finish"][s0]),
+            mishap_freedom=_aggregate(freedom),
+            p_early_deadlock=float(values["early_deadlock"][s0]),
+            hazard_states=int(region.sum()),
+            states=int(part.sum()),
+            transitions=int(rows[part].sum()),
+        )

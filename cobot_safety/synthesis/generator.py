@@ -1,0 +1,628 @@
+"""Algorithm 1: generate the controller design space as a PRISM-language model.
+
+The generated model is the process (the actors' guarded commands) composed
+with a safety controller that holds every mitigation and resumption option of
+every factor, selected by decision parameters.  Execution alternates between
+the controller and one domain of actors at a time (paper Sec. 4.1.1): the
+token passes from the controller to the next domain, and every physical
+action of an actor hands the turn back to the controller.
+
+Two settings (paper Sec. 5):
+
+* ``mdp``: the decision parameters are fixed per configuration; choices the
+  actors leave open remain nondeterministic.
+* ``dtmc``: the pDTMC; decision parameters and alarm intensities may stay
+  open (undefined constants), residual choice is resolved uniformly.
+
+For evaluation, ``family`` turns the decision parameters into constant state
+variables with one initial state per configuration, so that one model build
+covers many configurations (their reachable parts are disjoint).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from typing import Iterable, Literal, Mapping, Sequence
+
+from cobot_safety.model.cell import (
+    CONTROLLER_ENABLE,
+    SAFETY_MODE_VARIABLE,
+    TOKEN_VARIABLE,
+    TURN_VARIABLE,
+    Cell,
+    decision_name,
+    option_id,
+)
+from cobot_safety.model.process import CONTROLLER_TURN, Branch, Command
+from cobot_safety.model.risk import PHASES, Factor, Option
+from cobot_safety.synthesis.gradient import (
+    fit_to_actor,
+    mitigation_update,
+    most_permissive,
+    resumption_target,
+)
+
+Setting = Literal["mdp", "dtmc"]
+GROUP_ACTIVE = ("act", "mit1", "mit2")
+GROUP_MITIGATED = ("mit", "res")
+PASS_TOKEN = "(token'=mod(token+1,ag))&(turn'=token+1)"
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """One controller from the design space: enabled or not, and an option per decision parameter."""
+
+    enabled: bool
+    choices: tuple[tuple[str, int], ...] = ()
+
+    def value(self, name: str) -> int:
+        if name == CONTROLLER_ENABLE:
+            return int(self.enabled)
+        return dict(self.choices).get(name, 0)
+
+    def key(self) -> tuple[int, ...]:
+        return (int(self.enabled), *(v for _, v in self.choices))
+
+
+@dataclass
+class GeneratedModel:
+    text: str
+    setting: Setting
+    warnings: list[str] = field(default_factory=list)
+    commands: int = 0
+
+    @property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()
+
+
+def _fmt(value: float | int) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int) or float(value).is_integer():
+        return str(int(value))
+    return repr(float(value))
+
+
+def _conj(*parts: str) -> str:
+    return " & ".join(p for p in parts if p)
+
+
+def _phase_in(factor: Factor, phases: Sequence[str]) -> str:
+    if len(phases) == 1:
+        return f"{factor.phase}={phases[0]}"
+    return "(" + "|".join(f"{factor.phase}={p}" for p in phases) + ")"
+
+
+def _assign(pairs: Iterable[tuple[str, str]]) -> str:
+    return "&".join(f"({var}'={value})" for var, value in pairs)
+
+
+def _sf_predicate(option: Option) -> str:
+    return " & ".join(f"{var}={code.text}" for var, code in option.safety_function)
+
+
+class _Writer:
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+        self.commands = 0
+        self.actions: set[str] = set()
+
+    def line(self, text: str = "") -> None:
+        self.lines.append(text)
+
+    def comment(self, text: str) -> None:
+        self.lines.append(f"// {text}")
+
+    def command(self, action: str, guard: str, updates: str) -> None:
+        self.lines.append(f"[{action}] {guard} -> {updates};")
+        self.commands += 1
+        self.actions.add(action)
+
+    def reward(self, action: str, guard: str, value: str) -> None:
+        """A transition reward; items for actions the module lacks are left out (Storm rejects them)."""
+        if action in self.actions:
+            self.lines.append(f"[{action}] {guard} : {value};")
+
+
+class Generator:
+    """Writes the PRISM model for a cell; one instance per cell, reusable across requests."""
+
+    def __init__(self, cell: Cell) -> None:
+        self.cell = cell
+        self.risk = cell.risk
+        self.process = cell.process
+        self.factors = cell.factors
+        self.warnings: list[str] = []
+        self._check_activity_switches()
+
+    # ------------------------------------------------------------------ api
+    def generate(
+        self,
+        setting: Setting,
+        constants: Mapping[str, float | int] | None = None,
+        configuration: Configuration | None = None,
+        family: Sequence[Configuration] | None = None,
+        open_parameters: bool = False,
+    ) -> GeneratedModel:
+        """The model text.  ``configuration`` fixes the decision parameters (None with no
+        ``family`` leaves them open); ``family`` makes them state variables with one
+        initial state per configuration; ``open_parameters`` leaves the design-space
+        parameters without values unless ``constants`` gives them."""
+        if configuration is not None and family is not None:
+            raise ValueError("give a configuration or a family, not both")
+        w = _Writer()
+        constants = dict(constants or {})
+        w.line(setting)
+        w.line()
+        self._constants(w, constants, configuration, family, open_parameters)
+        self._formulas(w)
+        if family is not None:
+            self._family_variables(w)
+        self._module(w, init_inline=family is None)
+        self._labels(w, family)
+        self._rewards(w)
+        if family is not None:
+            self._family_init(w, family)
+        return GeneratedModel("\n".join(w.lines) + "\n", setting, list(self.warnings), w.commands)
+
+    # ------------------------------------------------------- sanity warnings
+    def _check_activity_switches(self) -> None:
+        for f in self.factors:
+            for kind, options in (("mitigation", f.mitigations), ("resumption", f.resumptions)):
+                evented = [o.name for o in options if o.event]
+                silent = [o.name for o in options if not o.event]
+                if evented and silent:
+                    self.warnings.append(
+                        f"factor {f.name}: {kind} option(s) {', '.join(silent)} have no event while "
+                        f"{', '.join(evented)} do; the {kind} of {', '.join(silent)} gets no activity switch and "
+                        f"stops in phase {'mit1' if kind == 'mitigation' else 'res'} (give them an event)"
+                    )
+
+    # ------------------------------------------------------------ constants
+    def _constants(
+        self, w: _Writer, overrides: dict[str, float | int], configuration: Configuration | None,
+        family: Sequence[Configuration] | None, open_parameters: bool,
+    ) -> None:
+        p, r = self.process, self.risk
+        w.comment("design-space parameters")
+        for name, param in p.parameters.items():
+            if name in overrides:
+                w.line(f"const double {name} = {_fmt(overrides[name])};")
+            elif open_parameters:
+                w.line(f"const double {name}; // range [{_fmt(param.low)}, {_fmt(param.high)}]")
+            else:
+                w.line(f"const double {name} = {_fmt(param.value)};")
+        w.line()
+        w.comment("activities, safety modes and factor phases")
+        w.line(" ".join(f"const int {a} = {i};" for i, a in enumerate(r.activity_names)))
+        w.line(" ".join(f"const int {m} = {i};" for i, m in enumerate(r.safety_modes)))
+        w.line(" ".join(f"const int {ph} = {i};" for i, ph in enumerate(PHASES)))
+        w.comment("turns: the controller, then one domain of actors at a time")
+        w.line(f"const int ag = {len(p.domains)};")
+        w.line(" ".join(f"const int {d} = {i};" for i, d in enumerate((CONTROLLER_TURN, *p.domains))))
+        w.line(" ".join(f"const int {a} = {i + 1};" for i, a in enumerate(p.actors)))
+        w.comment("productivity levels")
+        w.line(" ".join(f"const double {k} = {_fmt(v)};" for k, v in r.rewards.levels.items()))
+        w.line()
+        w.comment("uncontrollable parameters")
+        for name, const in p.constants.items():
+            value = _fmt(overrides[name]) if name in overrides else const.value.text
+            w.line(f"const {const.type} {name} = {value}; // {const.doc}".rstrip(" /"))
+        w.line()
+        w.comment("enumerations")
+        for enum, values in p.enums.items():
+            w.line(" ".join(f"const int {v} = {i};" for i, v in enumerate(values)) + f" // {enum}")
+        w.line()
+        w.comment("decision parameters of the safety controller")
+        decisions = self.cell.decisions()
+        if family is None:
+            enabled = 1 if configuration is None else int(configuration.enabled)
+            w.line(f"const int {CONTROLLER_ENABLE} = {enabled};")
+            for name, ids in decisions.items():
+                if configuration is not None:
+                    w.line(f"const int {name} = {configuration.value(name)};")
+                elif len(ids) == 1:
+                    w.line(f"const int {name} = 0;")
+                else:
+                    w.line(f"const int {name}; // 0..{len(ids) - 1}")
+        for ids in decisions.values():
+            w.line(" ".join(f"const int {oid} = {i};" for i, oid in enumerate(ids)))
+        w.line()
+
+    # ------------------------------------------------------------- formulas
+    def _formulas(self, w: _Writer) -> None:
+        r, p = self.risk, self.process
+        w.comment("predicates")
+        for name in self._predicate_order():
+            w.line(f"formula {name} = {r.predicates[name].text};")
+        w.comment("critical events: CE detected (sensor), RCE ground truth")
+        for f in self.factors:
+            ce = [f"({f.detector.guard.text})"]
+            ce += [_phase_in(self.risk.factor(g), ("act", "mit1", "mit2", "mit", "res")) for g in f.requires_occ]
+            prevented = [f"({g.phase}!=act)" for g in self.factors if f.name in g.prevents]
+            mce = [f"{g.phase}!=mit" for g in self.factors if f.name in g.mit_prevents_mit]
+            w.line(f"formula CE_{f.name} = {_conj(*ce, *prevented)};")
+            w.line(f"formula MCE_{f.name} = {_conj(*mce) or 'true'};")
+            w.line(f"formula RCE_{f.name} = {_conj(f'({f.guard.text})', *prevented)};")
+        names = [f.name for f in self.factors]
+        w.line("formula OCE = " + " | ".join(f"RCE_{n}" for n in names) + ";")
+        w.line("formula RCE = " + " | ".join(f"CE_{n}" for n in names) + ";")
+        w.line("formula CE = OCE | RCE;")
+        mishap = " | ".join(f"{f.phase}=mis" for f in self.factors)
+        w.line(f"formula MISHAP = {mishap};")
+        w.line(f"formula ACCIDENT = {mishap};")
+        w.line(f"formula CYCLEEND = MISHAP | (!CE & {r.final});")
+        w.line(f"formula TURN_S = {TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=1;")
+        for d in p.domains:
+            w.line(f"formula TURN_{d} = {TURN_VARIABLE}={d};")
+        w.line("formula OK_S = TURN_S & !CYCLEEND;")
+        for d in p.domains:
+            w.line(f"formula OK_{d} = TURN_{d} & !CYCLEEND;")
+        w.comment("mishap probability of each factor in the current safety mode")
+        for f in self.factors:
+            chain = "0"
+            for mode in reversed(r.safety_modes):
+                chain = f"({SAFETY_MODE_VARIABLE}={mode} ? {_fmt(r.rewards.mode_factors[mode][f.name])} : {chain})"
+            w.line(f"formula prMis{f.name} = {chain} * {_fmt(f.mishap.probability)};")
+        for f in self.factors:
+            w.line(f"formula REWGUARD_{f.name} = {f.phase}!=inact & {f.phase}!=mis;")
+        w.line()
+
+    def _predicate_order(self) -> list[str]:
+        """Predicates in an order where each one is defined before it is used."""
+        preds = self.risk.predicates
+        order: list[str] = []
+        visiting: set[str] = set()
+
+        def visit(name: str) -> None:
+            if name in order:
+                return
+            if name in visiting:
+                raise preds[name].origin.error("predicates that do not depend on themselves", f"a cycle through {name!r}")
+            visiting.add(name)
+            for dep in sorted(preds[name].names & set(preds)):
+                visit(dep)
+            visiting.discard(name)
+            order.append(name)
+
+        for name in preds:
+            visit(name)
+        return order
+
+    # --------------------------------------------------------------- module
+    def _family_variables(self, w: _Writer) -> None:
+        w.comment("decision parameters as constant state variables: one initial state per configuration")
+        w.line(f"global {CONTROLLER_ENABLE} : [0..1];")
+        for name, ids in self.cell.decisions().items():
+            w.line(f"global {name} : [0..{len(ids) - 1}];")
+        w.line()
+
+    def _declarations(self) -> list[tuple[str, str, str]]:
+        """(name, range, initial value) of every module variable, in declaration order."""
+        r, p = self.risk, self.process
+        first, last = r.activity_names[0], r.activity_names[-1]
+        decls = [
+            (TURN_VARIABLE, f"[0..{len(p.domains)}]", CONTROLLER_TURN),
+            (TOKEN_VARIABLE, f"[0..{len(p.domains) - 1}]", "0"),
+        ]
+        decls += [(a.activity_variable, f"[{first}..{last}]", a.initial_activity) for a in p.actors.values()]
+        decls.append((SAFETY_MODE_VARIABLE, f"[{r.safety_modes[0]}..{r.safety_modes[-1]}]", r.safety_modes[0]))
+        decls += [(f.phase, f"[{PHASES[0]}..{PHASES[-1]}]", PHASES[0]) for f in self.factors]
+        decls += [(v.name, f"[{v.low}..{v.high}]", str(v.init)) for v in p.variables.values()]
+        return decls
+
+    def _module(self, w: _Writer, init_inline: bool) -> None:
+        w.line(f"module {self.process.name}")
+        for name, rng, init in self._declarations():
+            w.line(f"{name} : {rng}" + (f" init {init};" if init_inline else ";"))
+        w.line()
+        w.comment("---- process: the actors' commands")
+        for command in self.process.commands:
+            self._process_command(w, command)
+        w.line()
+        w.comment("---- safety controller")
+        self._controller(w)
+        w.line("endmodule")
+        w.line()
+
+    def _process_command(self, w: _Writer, command: Command) -> None:
+        prefix = "TURN_S" if command.turn == CONTROLLER_TURN else f"OK_{command.turn}"
+        guard = _conj(prefix, f"({command.guard.text})")
+        branches = [self._branch(b) for b in command.branches]
+        if len(command.branches) == 1 and command.branches[0].prob is None:
+            updates = branches[0]
+        else:
+            updates = " + ".join(f"({b.prob.text}):{u}" for b, u in zip(command.branches, branches, strict=True))  # type: ignore[union-attr]
+        w.command(command.action, guard, updates)
+
+    @staticmethod
+    def _branch(branch: Branch) -> str:
+        """An outcome's update; a physical action hands the turn back to the controller."""
+        pairs = [(var, code.text) for var, code in branch.assign]
+        if branch.ends_turn:
+            pairs.append((TURN_VARIABLE, CONTROLLER_TURN))
+        return _assign(pairs) if pairs else "true"
+
+    # ----------------------------------------------------------- controller
+    def _tuple_guard(self, t: Sequence[str]) -> str:
+        return " & ".join(f"{a.activity_variable}={act}" for a, act in zip(self.cell.controllable, t, strict=True))
+
+    def _dp(self, f: Factor, kind: str, option: Option) -> str:
+        return f"{decision_name(f, kind)}={option_id(f, option)}"
+
+    def _risk_states(self, f: Factor) -> list[list[tuple[Factor, tuple[str, ...]]]]:
+        """Every combination of phase groups of the other factors (the relevant risk states)."""
+        others = [g for g in self.factors if g is not f]
+        states: list[list[tuple[Factor, tuple[str, ...]]]] = [[]]
+        for g in others:
+            states = [s + [(g, grp)] for s in states for grp in (("inact",), GROUP_ACTIVE, GROUP_MITIGATED)]
+        return states
+
+    def _controller(self, w: _Writer) -> None:
+        f_all = self.factors
+        inactive = " & ".join(f"{f.phase}=inact" for f in f_all)
+        w.comment("turn scheduler: idle when nothing is detected and no factor is being handled")
+        w.command("si_idle", f"OK_S & !RCE & {inactive}", PASS_TOKEN)
+        w.command("si_idle", f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
+        esc = self.risk.mishap_escalation
+        w.comment("escalation of an unhandled critical event into a mishap")
+        for f in f_all:
+            guard = f"TURN_{esc.turn} & !CYCLEEND & {esc.guard.text} & (CE_{f.name}|RCE_{f.name})"
+            w.command(f"{f.name}mishap", guard, f"prMis{f.name}:({f.phase}'=mis)&(turn'=sc) + (1-prMis{f.name}):(turn'=sc)")
+
+        w.comment("endangerments: detection of a critical event")
+        for f in f_all:
+            for t in self.cell.tuples_for(f):
+                guard = _conj("OK_S", "!" + _phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), f"CE_{f.name}")
+                w.command(f"si_{f.name}act", guard, f"({f.phase}'=act)")
+
+        w.comment("mitigation, step 1: switch the safety mode (Eq. 1)")
+        grad_m = self.risk.mode_gradient
+        for mode in self.risk.safety_modes:
+            for f in f_all:
+                for o in f.mitigations:
+                    new = mitigation_update(grad_m, mode, o.target.safety_mode)
+                    upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "mit1")]
+                    guard = _conj("OK_S", f"{f.phase}=act", self._dp(f, "mit", o), f"{SAFETY_MODE_VARIABLE}={mode}")
+                    w.command(f"si_{o.name}safmod", guard, _assign(upd))
+
+        w.comment("mitigation, step 2: switch the activities (Eq. 1)")
+        grad_a = self.risk.activity_gradient
+        for f in f_all:
+            tuples = self.cell.tuples_for(f)
+            if not any(o.event for o in f.mitigations):
+                for t in tuples:
+                    w.command(f"s_noop{f.name}mit", _conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
+                continue
+            for t in tuples:
+                for o in f.mitigations:
+                    if not o.event:
+                        continue
+                    upd = []
+                    for actor, current in zip(self.cell.controllable, t, strict=True):
+                        new = mitigation_update(grad_a, current, o.target.activity, actor.valid_activities)
+                        if new != current:
+                            upd.append((actor.activity_variable, new))
+                    guard = _conj("OK_S", f"{f.phase}=mit1", self._dp(f, "mit", o), self._tuple_guard(t))
+                    w.command(f"s_{f.name}{o.event}", guard, _assign([*upd, (f.phase, "mit2")]))
+
+        w.comment("mitigation, step 3: the safety function acts while the causal factor persists")
+        for f in f_all:
+            for o in f.mitigations:
+                base = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f.causal_factor)
+                if o.safety_function:
+                    sf = _sf_predicate(o)
+                    w.command(f"si_{o.name}fun", _conj(base, f"!({sf})"), _assign((v, c.text) for v, c in o.safety_function) + "&" + PASS_TOKEN)
+                    w.command(f"si_{o.name}fun", _conj(base, f"({sf})"), PASS_TOKEN)
+                else:
+                    w.command(f"si_{o.name}fun", base, PASS_TOKEN)
+
+        w.comment("mitigation, step 4: the causal factor is gone")
+        for f in f_all:
+            for o in f.mitigations:
+                guard = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f"!({f.causal_factor})")
+                w.command(f"si_{f.name}mit", guard, f"({f.phase}'=mit)")
+
+        w.comment("resumption, step 1: switch the safety function off")
+        for f in f_all:
+            active = [_sf_predicate(o) for o in f.mitigations if o.safety_function]
+            for o in f.resumptions:
+                if not o.safety_function or not active:
+                    continue
+                guard = _conj("OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
+                w.command(f"si_{o.name}fun", guard, _assign((v, c.text) for v, c in o.safety_function))
+
+        w.comment("resumption, step 2: switch to the most permissive safety mode the risk state allows (Eq. 2)")
+        for f in f_all:
+            for rs in self._risk_states(f):
+                present = [g for g, grp in rs if grp != ("inact",)]
+                rs_guard = [_phase_in(g, grp) for g, grp in rs]
+                for o in f.resumptions:
+                    for mode in self.risk.safety_modes:
+                        own = o.target.safety_mode or mode
+                        new = resumption_target(grad_m, own, self._constraints(present, "safety_mode"))
+                        upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "res")]
+                        guard = _conj(
+                            "OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!CE_{f.name}", f"!{f.causal_factor}",
+                            *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
+                        )
+                        w.command(f"si_{o.name}safmod", guard, _assign(upd))
+
+        w.comment("resumption, step 3: resume the activities (Eq. 2) and hand the turn on")
+        for f in f_all:
+            if not any(o.event for o in f.resumptions):
+                w.command(f"s_noop{f.name}res", _conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
+                continue
+            for rs in self._risk_states(f):
+                present = [g for g, grp in rs if grp != ("inact",)]
+                rs_guard = [_phase_in(g, grp) for g, grp in rs]
+                for o in f.resumptions:
+                    if not o.event:
+                        continue
+                    for t in self.cell.activity_tuples():
+                        upd = []
+                        for actor, current in zip(self.cell.controllable, t, strict=True):
+                            own = o.target.activity or current
+                            target = resumption_target(grad_a, own, self._constraints(present, "activity"))
+                            fitted = fit_to_actor(grad_a, target, actor.valid_activities)
+                            if fitted is None:
+                                raise o.origin.error(
+                                    f"a resumption target that {actor.name} can reach (valid: {', '.join(actor.valid_activities)})",
+                                    f"{target!r}, riskier than all of them",
+                                )
+                            upd.append((actor.activity_variable, fitted))
+                        guard = _conj(
+                            "OK_S", f"{f.phase}=res", self._dp(f, "res", o), f"!CE_{f.name}", f"!({f.causal_factor})",
+                            *rs_guard, self._tuple_guard(t),
+                        )
+                        w.command(f"s_{f.name}{o.event}", guard, _assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
+
+        w.comment("end of the cycle: switch the controllable actors off (also after a mishap)")
+        off = self.risk.shutdown_activity
+        vars_ = [a.activity_variable for a in self.cell.controllable]
+        all_off = " & ".join(f"{v}={off}" for v in vars_)
+        w.command("p_final", f"CYCLEEND & !({all_off})", _assign((v, off) for v in vars_))
+
+    def _constraints(self, present: list[Factor], dimension: str) -> list[str]:
+        """For each present factor, the most permissive target its mitigations accept in ``dimension``.
+        A factor with an option that leaves the dimension alone imposes nothing."""
+        grad = self.risk.mode_gradient if dimension == "safety_mode" else self.risk.activity_gradient
+        result = []
+        for g in present:
+            targets = [getattr(o.target, dimension) for o in g.mitigations]
+            if targets and all(t is not None for t in targets):
+                result.append(most_permissive(grad, targets))
+        return result
+
+    # --------------------------------------------------------------- labels
+    def _labels(self, w: _Writer, family: Sequence[Configuration] | None) -> None:
+        """Labels for properties and for reading results per region of the state space."""
+        w.comment("regions of the state space")
+        w.line('label "MISHAP" = MISHAP;')
+        w.line('label "SAFE" = !CE & !MISHAP;')
+        w.line('label "ANYOCC" = OCE; // some critical event occurred (ground truth)')
+        w.line('label "ANYREC" = RCE; // some critical event detected')
+        w.line('label "ANY" = CE;')
+        w.line('label "FINAL" = CYCLEEND;')
+        w.line(f'label "final" = {self.risk.final}; // all tasks of the cycle done')
+        w.line('label "hazard" = RCE & !MISHAP; // the non-accident unsafe region')
+        for f in self.factors:
+            w.line(f'label "{f.name}" = CE_{f.name};')
+            w.line(f'label "RCE_{f.name}" = RCE_{f.name};')
+        for i, values in enumerate(self._family_values(family or [])):
+            names = [CONTROLLER_ENABLE, *self.cell.decisions()]
+            w.line(f'label "config_{i}" = ' + " & ".join(f"{n}={v}" for n, v in zip(names, values, strict=True)) + ";")
+        w.line()
+
+    def _family_values(self, family: Sequence[Configuration]) -> list[tuple[int, ...]]:
+        """Distinct decision valuations of a family, in the order of first appearance."""
+        names = [CONTROLLER_ENABLE, *self.cell.decisions()]
+        seen: dict[tuple[int, ...], None] = {}
+        for config in family:
+            seen.setdefault(tuple(config.value(n) for n in names), None)
+        return list(seen)
+
+    # -------------------------------------------------------------- rewards
+    def _rewards(self, w: _Writer) -> None:
+        r = self.risk
+        rw = r.rewards
+        modes = r.safety_modes
+        for f in self.factors:
+            w.comment(f"risk of a {f.name} mishap when an action is performed while {f.name} is present")
+            w.line(f'rewards "risk_{f.name}"')
+            for action, weights in rw.actions.items():
+                exposure = weights.risk.get(f.name, 0)
+                if exposure == 0:
+                    continue
+                for mode in modes:
+                    factor = rw.mode_factors[mode][f.name]
+                    if factor == 0:
+                        continue
+                    guard = f"!CYCLEEND & (RCE_{f.name} | CE_{f.name}) & {SAFETY_MODE_VARIABLE}={mode}"
+                    w.reward(action, guard, f"{_fmt(factor)} * {_fmt(exposure)} * {_fmt(f.mishap.severity)}")
+            w.line("endrewards")
+            w.line()
+        w.comment("productivity of the process actions in the current safety mode")
+        w.line('rewards "prod"')
+        for action, weights in rw.actions.items():
+            if rw.levels[weights.prod] == 0:
+                continue
+            for mode in modes:
+                guard = _conj("!CYCLEEND", f"{weights.prod_guard.text}" if weights.prod_guard else "", f"{SAFETY_MODE_VARIABLE}={mode}")
+                w.reward(action, guard, f"{_fmt(rw.mode_factors[mode]['prod'])} * {weights.prod}")
+        w.line("endrewards")
+        w.line()
+        w.comment("expected severity of mishaps")
+        w.line('rewards "risk_sev"')
+        for f in self.factors:
+            for action in f.mishap.actions:
+                w.reward(action, f"{f.phase}!=mis & (CE_{f.name} | RCE_{f.name})", _fmt(f.mishap.severity))
+        w.line("endrewards")
+        w.line()
+        self._option_rewards(w, "disruption", "disruption of the process by an option")
+        self._controller_time(w)
+        self._option_rewards(w, "effort", "wear and tear, energy and maintenance effort of an option")
+        self._nuisance(w)
+
+    @staticmethod
+    def _option_commands(f: Factor, o: Option) -> list[str]:
+        """The actions that carry an option's disruption and effort: its mode switch and activity switch."""
+        labels = [f"si_{o.name}safmod"]
+        if o.event:
+            labels.append(f"s_{f.name}{o.event}")
+        return labels
+
+    @staticmethod
+    def _has_function_step(f: Factor, o: Option, resumption: bool) -> bool:
+        """Mitigations always have a safety-function step; a resumption has one if it switches a
+        safety function off that some mitigation of the factor switches on."""
+        return not resumption or bool(o.safety_function and any(m.safety_function for m in f.mitigations))
+
+    def _options(self) -> list[tuple[Factor, Option, bool]]:
+        return [(f, o, res) for f in self.factors for res, opts in ((False, f.mitigations), (True, f.resumptions)) for o in opts]
+
+    def _option_rewards(self, w: _Writer, kind: str, title: str) -> None:
+        w.comment(title)
+        w.line(f'rewards "{kind}"')
+        for f, o, _res in self._options():
+            if kind not in o.rewards:
+                continue
+            labels = [label for label in self._option_commands(f, o) if label in w.actions]
+            for label in labels:
+                w.reward(label, f"REWGUARD_{f.name}", f"({o.rewards[kind].text}) / {len(labels)}")
+        w.line("endrewards")
+        w.line()
+
+    def _nuisance(self, w: _Writer) -> None:
+        w.comment("nuisance to the operator, earned when an option's safety function acts")
+        w.line('rewards "nuisance"')
+        for f, o, res in self._options():
+            if "nuisance" in o.rewards and self._has_function_step(f, o, res):
+                w.reward(f"si_{o.name}fun", f"REWGUARD_{f.name}", f"({o.rewards['nuisance'].text}) / 1")
+        w.line("endrewards")
+        w.line()
+
+    def _controller_time(self, w: _Writer) -> None:
+        w.comment("up-time of the controller: one step per controller action of each option")
+        w.line('rewards "eff_ctr_time"')
+        step = _fmt(self.risk.rewards.controller_step)
+        for f, o, res in self._options():
+            labels = [f"si_{f.name}act", f"si_{f.name}mit", *self._option_commands(f, o)]
+            if self._has_function_step(f, o, res):
+                labels.append(f"si_{o.name}fun")
+            for label in labels:
+                w.reward(label, "true", step)
+        w.line("endrewards")
+        w.line()
+
+    # --------------------------------------------------------------- family
+    def _family_init(self, w: _Writer, family: Sequence[Configuration]) -> None:
+        decls = [f"{name}={init}" for name, _, init in self._declarations()]
+        names = [CONTROLLER_ENABLE, *self.cell.decisions()]
+        alternatives = ["(" + " & ".join(f"{n}={v}" for n, v in zip(names, values, strict=True)) + ")" for values in self._family_values(family)]
+        w.line("init")
+        w.line("  " + " & ".join(decls))
+        w.line("  & (" + "\n   | ".join(alternatives) + ")")
+        w.line("endinit")
