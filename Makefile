@@ -18,9 +18,10 @@ PYTHON ?= $(shell for p in python3 python3.11; do \
        $$p -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null; \
     then echo $$p; exit 0; fi; done; echo python3)
 # Which interpreter the venv is made from: a different one makes a new venv.
-PYTHON_ID := $(shell $(PYTHON) -c 'import hashlib, sys; \
-    print(hashlib.sha1((sys.executable + sys.version).encode()).hexdigest()[:12])' \
-    2>/dev/null || echo missing)
+# (Its real path, so python3 and python3.11 naming one binary give one id.)
+PYTHON_ID := $(shell $(PYTHON) -c 'import hashlib, os, sys; \
+    key = os.path.realpath(sys.executable) + sys.version; \
+    print(hashlib.sha1(key.encode()).hexdigest()[:12])' 2>/dev/null || echo missing)
 
 VENV := .venv
 VENV_ABS := $(CURDIR)/$(VENV)

@@ -55,6 +55,13 @@ def run_node(
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        # A signal shuts the context down from under the executor; rclpy then
+        # sometimes raises from the entity it was taking ("Unable to convert
+        # call argument"). After a requested shutdown that is a clean stop;
+        # while the context is still up it is a real crash.
+        if rclpy.ok():
+            raise
     finally:
         if node is not None:
             if args.summary is not None:

@@ -46,6 +46,7 @@ class DomainLease:
     lock_path: Path | None
     explicit: bool
     shared_with: str | None = None  # who else holds an explicit id, if anyone
+    leased_by_parent: bool = False  # an explicit id our parent process holds for us
     _fd: int | None = None
 
     def release(self) -> None:
@@ -61,6 +62,8 @@ class DomainLease:
 
     def describe(self) -> str:
         how = "explicit" if self.explicit else "free, leased"
+        if self.leased_by_parent:
+            how += ", leased by the parent process"
         text = f"ROS_DOMAIN_ID={self.domain_id} ({how}"
         if self.lock_path is not None:
             text += f"; lock {self.lock_path}"
@@ -119,6 +122,13 @@ def _try_lock(path: Path) -> int | None:
     return fd
 
 
+def _holder_pid(path: Path) -> int | None:
+    try:
+        return int(path.read_text().strip())
+    except (OSError, ValueError):
+        return None
+
+
 def _holder(path: Path) -> str:
     try:
         return "pid " + path.read_text().strip()
@@ -145,6 +155,9 @@ def lease_domain_id(
         path = locks / f"domain-{explicit}.lock"
         fd = _try_lock(path)
         shared = None
+        if fd is None and _holder_pid(path) == os.getppid():
+            # Our parent (a test, a campaign) leased it for us: not shared.
+            return DomainLease(explicit, path, explicit=True, leased_by_parent=True)
         if fd is None:
             shared = _holder(path)
         elif busy := ports_in_use(explicit):

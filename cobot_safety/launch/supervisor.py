@@ -208,15 +208,17 @@ def _wait_all(
 def _shutdown(
     children: list[ChildProcess], options: LaunchOptions, stop: _Stop, log: _Log
 ) -> list[ChildOutcome]:
-    """SIGINT, then SIGTERM, then SIGKILL, each after a bounded wait. A second
-    signal to the launcher skips straight to SIGKILL."""
+    """Pass on the signal the launcher got (SIGINT when it stops on its own),
+    then SIGTERM, then SIGKILL, each after a bounded wait. A second signal to
+    the launcher skips straight to SIGKILL."""
     stopped_by: dict[str, str] = {c.name: "itself" for c in children if c.poll() is not None}
     alive = [c for c in children if c.poll() is None]
     signals_before = len(stop.received)
-    for sig, timeout in (
-        (signal.SIGINT, options.sigint_timeout_s),
-        (signal.SIGTERM, options.sigterm_timeout_s),
-    ):
+    first = signal.Signals(stop.first) if stop.first is not None else signal.SIGINT
+    stages = [(first, options.sigint_timeout_s)]
+    if first != signal.SIGTERM:
+        stages.append((signal.SIGTERM, options.sigterm_timeout_s))
+    for sig, timeout in stages:
         if not alive:
             break
         if len(stop.received) > signals_before:
