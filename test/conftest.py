@@ -1,0 +1,33 @@
+"""Shared fixtures. Nothing here is autouse: each test asks for what it needs."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+HELPERS = Path(__file__).resolve().parent / "integration" / "helpers"
+
+
+@pytest.fixture
+def ros_domain() -> Iterator[int]:
+    """A ROS_DOMAIN_ID of this test's own, held until the test ends, so that
+    DDS tests never hear each other or any other run on the host."""
+    from cobot_safety.launch.domain import lease_domain_id
+
+    with lease_domain_id() as lease:
+        yield lease.domain_id
+
+
+@pytest.fixture
+def ros_child_env(ros_domain: int) -> dict[str, str]:
+    """Environment for a child Python of this venv on the test's domain, with
+    the test helper modules importable."""
+    from cobot_safety.launch.child_env import child_environment
+
+    env = child_environment(sys.executable, ros_domain)
+    env["PYTHONPATH"] = str(HELPERS) + (":" + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    return env
