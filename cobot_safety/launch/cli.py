@@ -62,7 +62,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--sigint-timeout",
         type=float,
         default=5.0,
-        help="seconds a node gets to stop after SIGINT before SIGTERM",
+        help="seconds a node gets to stop after the first signal (SIGINT, or SIGTERM if the "
+        "launcher got SIGTERM) before the next",
     )
     parser.add_argument(
         "--sigterm-timeout",
