@@ -91,8 +91,13 @@ $(MSGS_STAMP): $(DEPS_STAMP) $(MSG_INPUTS)
 	$(VENV_PY) -c 'import cobot_msgs.msg'
 	touch $@
 
-$(PROJECT_STAMP): $(DEPS_STAMP) setup.py package.xml requirements.txt
+# An editable install skips setup.py's data_files, so the ament index marker
+# and the manifest (what ament_index_python looks for) are installed here.
+$(PROJECT_STAMP): $(DEPS_STAMP) setup.py package.xml requirements.txt resource/cobot_safety
 	$(PIP) install -q --no-build-isolation --no-deps -e .
+	install -D -m 644 resource/cobot_safety \
+	  $(VENV)/share/ament_index/resource_index/packages/cobot_safety
+	install -D -m 644 package.xml $(VENV)/share/cobot_safety/package.xml
 	touch $@
 
 test: setup

@@ -15,9 +15,11 @@ PACKAGE = "cobot_safety"
 
 
 def pinned_requirements() -> list[str]:
-    """The requirement lines of requirements.txt, without comments."""
+    """The requirement lines of requirements.txt, without comments, and
+    without setuptools, which is needed to build this package, not to run it."""
     lines = (HERE / "requirements.txt").read_text().splitlines()
-    return [line.split("#", 1)[0].strip() for line in lines if line.split("#", 1)[0].strip()]
+    reqs = [line.split("#", 1)[0].strip() for line in lines]
+    return [r for r in reqs if r and not r.lower().startswith("setuptools")]
 
 
 setup(

@@ -27,6 +27,7 @@ from cobot_safety.launch import (
     module_node,
     run_launch,
 )
+from cobot_safety.launch.domain import environment_note
 from cobot_safety.launch.graph_probe import RclpyGraphProbe
 
 EXIT_NOTHING_EXCHANGED = 4
@@ -105,6 +106,8 @@ def run_demo(
         lease_domain_id(domain_id) as lease,
     ):
         print(f"[launch] {lease.describe()}", file=sys.stderr, flush=True)
+        if note := environment_note(domain_id):
+            print(f"[launch] note: {note}", file=sys.stderr, flush=True)
         sensor_file, listener_file = Path(tmp, "sensor.json"), Path(tmp, "listener.json")
         specs = [
             module_node(

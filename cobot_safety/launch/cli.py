@@ -12,7 +12,7 @@ import argparse
 import shlex
 import sys
 
-from cobot_safety.launch.domain import DomainUnavailableError, lease_domain_id
+from cobot_safety.launch.domain import DomainUnavailableError, environment_note, lease_domain_id
 from cobot_safety.launch.graph_probe import RclpyGraphProbe
 from cobot_safety.launch.spec import NodeSpec, SpecError, module_node
 from cobot_safety.launch.supervisor import LaunchOptions, run_launch
@@ -91,6 +91,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     with lease:
         print(f"[launch] {lease.describe()}", file=sys.stderr, flush=True)
+        if note := environment_note(args.domain_id):
+            print(f"[launch] note: {note}", file=sys.stderr, flush=True)
         try:
             result = run_launch(specs, lease.domain_id, RclpyGraphProbe, options)
         except (SpecError, OSError) as exc:

@@ -185,3 +185,15 @@ def lease_domain_id(
         f"expected a free ROS_DOMAIN_ID in {first}..{last}, found all of them locked "
         f"(lock files in {locks}) or in use by DDS participants"
     )
+
+
+def environment_note(explicit: int | None, env: dict[str, str] | None = None) -> str | None:
+    """A note for the user whose shell exports ROS_DOMAIN_ID: runs lease their
+    own id unless told otherwise, so say so rather than surprise them."""
+    value = (os.environ if env is None else env).get("ROS_DOMAIN_ID", "")
+    if explicit is not None or not value:
+        return None
+    return (
+        f"ignoring ROS_DOMAIN_ID={value} from the environment (every run leases its own); "
+        f"pass --domain-id {value} to use it"
+    )

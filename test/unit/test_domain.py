@@ -78,3 +78,12 @@ def test_explicit_id_leased_by_the_parent_is_not_reported_as_shared() -> None:
             [sys.executable, "-c", code], capture_output=True, text=True, check=True
         ).stdout
     assert "leased by the parent process" in out and "WARNING" not in out
+
+
+def test_exported_domain_id_is_noted_not_silently_dropped() -> None:
+    from cobot_safety.launch.domain import environment_note
+
+    note = environment_note(None, {"ROS_DOMAIN_ID": "5"})
+    assert note is not None and "pass --domain-id 5" in note
+    assert environment_note(7, {"ROS_DOMAIN_ID": "5"}) is None
+    assert environment_note(None, {}) is None
