@@ -68,6 +68,7 @@ $(VENV_STAMP):
 	touch $@
 
 $(DEPS_STAMP): $(VENV_STAMP) requirements.txt requirements-lock.txt
+	@echo "==> installing the pinned dependencies into $(VENV) (about a minute the first time)"
 	$(PIP) install -q -c requirements-lock.txt setuptools
 	$(PIP) install -q --no-build-isolation -r requirements.txt -c requirements-lock.txt
 	touch $@
@@ -76,6 +77,7 @@ $(DEPS_STAMP): $(VENV_STAMP) requirements.txt requirements-lock.txt
 # CMakeCache.txt breaks when the checkout moves. Files installed by the previous
 # build are removed first, so a deleted .msg does not linger in the venv.
 $(MSGS_STAMP): $(DEPS_STAMP) $(MSG_INPUTS)
+	@echo "==> building cobot_msgs from msg_defs/ into $(VENV) (about 30 s; logs in build/)"
 	if [ -f $(MSG_BUILD)/install_manifest.txt ]; then \
 	  xargs -d '\n' rm -f < $(MSG_BUILD)/install_manifest.txt; fi
 	rm -rf $(MSG_BUILD)
