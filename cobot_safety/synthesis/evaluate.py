@@ -22,8 +22,8 @@ import numpy as np
 
 from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.design_space import describe
+from cobot_safety.synthesis.family import FamilyModel
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
-from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
 
 REWARDS = ("productivity", "nuisance", "disruption", "effort")
 _REWARD_MODEL = {"productivity": "prod", "nuisance": "nuisance", "disruption": "disruption", "effort": "effort"}
@@ -83,36 +83,18 @@ class Evaluator:
         self.generator = Generator(cell)
 
     def evaluate(self, configurations: Sequence[Configuration]) -> list[Figures]:
-        unique: dict[tuple[int, ...], Configuration] = {}
-        for config in configurations:
-            unique.setdefault(self._key(config), config)
-        family = list(unique.values())
-        model = self.generator.generate(self.setting, self.constants, family=family)
-        built = build(model)
-        suite = property_suite(self.cell, self.setting)
-        values = dict(zip(suite, check_all(built, parse_properties(built, suite.values())), strict=True))
-        rows = built.row_counts()
-        hazard = built.states_with("hazard")
-        initial = built.states_with("init")
-        by_key = {}
-        for i, config in enumerate(family):
-            by_key[self._key(config)] = self._figures(built, config, built.states_with(f"config_{i}"), initial, hazard, values, rows)
-        return [by_key[self._key(c)] for c in configurations]
-
-    def _key(self, config: Configuration) -> tuple[int, ...]:
-        """Configurations with the controller off are all the same model."""
-        if not config.enabled:
-            return (0,)
-        return config.key()
+        family = FamilyModel(self.cell, self.setting, self.constants, configurations, generator=self.generator)
+        values = family.check(property_suite(self.cell, self.setting))
+        rows = family.built.row_counts()
+        hazard = family.label("hazard")
+        return [self._figures(family, config, hazard, values, rows) for config in configurations]
 
     def _figures(
-        self, built: Built, config: Configuration, part: np.ndarray, initial: np.ndarray,
-        hazard: np.ndarray, values: dict[str, np.ndarray], rows: np.ndarray,
+        self, family: FamilyModel, config: Configuration, hazard: np.ndarray,
+        values: dict[str, np.ndarray], rows: np.ndarray,
     ) -> Figures:
-        starts = np.flatnonzero(part & initial)
-        if starts.size != 1:
-            raise RuntimeError(f"expected one initial state per configuration, found {starts.size}")
-        s0 = int(starts[0])
+        part = family.part(config)
+        s0 = family.initial(config)
         risk_factors = {f.name: float(values[f"risk_{f.name}"][s0]) for f in self.cell.factors}
         scaling = self.cell.risk.rewards.risk_scaling
         region = part & hazard

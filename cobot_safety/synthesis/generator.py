@@ -71,6 +71,7 @@ class GeneratedModel:
     setting: Setting
     warnings: list[str] = field(default_factory=list)
     commands: int = 0
+    controller_actions: frozenset[str] = frozenset()  # the actions the safety controller takes at its turn
 
     @property
     def sha256(self) -> str:
@@ -108,6 +109,7 @@ class _Writer:
         self.lines: list[str] = []
         self.commands = 0
         self.actions: set[str] = set()
+        self.controller_actions: set[str] = set()
 
     def line(self, text: str = "") -> None:
         self.lines.append(text)
@@ -115,10 +117,12 @@ class _Writer:
     def comment(self, text: str) -> None:
         self.lines.append(f"// {text}")
 
-    def command(self, action: str, guard: str, updates: str) -> None:
+    def command(self, action: str, guard: str, updates: str, controller: bool = False) -> None:
         self.lines.append(f"[{action}] {guard} -> {updates};")
         self.commands += 1
         self.actions.add(action)
+        if controller:
+            self.controller_actions.add(action)
 
     def reward(self, action: str, guard: str, value: str) -> None:
         """A transition reward; items for actions the module lacks are left out (Storm rejects them)."""
@@ -145,11 +149,14 @@ class Generator:
         configuration: Configuration | None = None,
         family: Sequence[Configuration] | None = None,
         open_parameters: bool = False,
+        extra_labels: Mapping[str, str] | None = None,
     ) -> GeneratedModel:
         """The model text.  ``configuration`` fixes the decision parameters (None with no
         ``family`` leaves them open); ``family`` makes them state variables with one
         initial state per configuration; ``open_parameters`` leaves the design-space
-        parameters without values unless ``constants`` gives them."""
+        parameters without values unless ``constants`` gives them.  ``extra_labels``
+        adds labels (name -> state formula) for the properties of a caller: Storm
+        only knows the labels of the built model when it checks on all states."""
         if configuration is not None and family is not None:
             raise ValueError("give a configuration or a family, not both")
         w = _Writer()
@@ -161,11 +168,11 @@ class Generator:
         if family is not None:
             self._family_variables(w)
         self._module(w, init_inline=family is None)
-        self._labels(w, family)
+        self._labels(w, family, extra_labels or {})
         self._rewards(w)
         if family is not None:
             self._family_init(w, family)
-        return GeneratedModel("\n".join(w.lines) + "\n", setting, list(self.warnings), w.commands)
+        return GeneratedModel("\n".join(w.lines) + "\n", setting, list(self.warnings), w.commands, frozenset(w.controller_actions))
 
     # ------------------------------------------------------- sanity warnings
     def _check_activity_switches(self) -> None:
@@ -362,10 +369,14 @@ class Generator:
 
     def _controller(self, w: _Writer) -> None:
         f_all = self.factors
+
+        def ctl(action: str, guard: str, updates: str) -> None:
+            w.command(action, guard, updates, controller=True)
+
         inactive = " & ".join(f"{f.phase}=inact" for f in f_all)
         w.comment("turn scheduler: idle when nothing is detected and no factor is being handled")
-        w.command("si_idle", f"OK_S & !RCE & {inactive}", PASS_TOKEN)
-        w.command("si_idle", f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
+        ctl("si_idle", f"OK_S & !RCE & {inactive}", PASS_TOKEN)
+        ctl("si_idle", f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
         esc = self.risk.mishap_escalation
         w.comment("escalation of an unhandled critical event into a mishap")
         for f in f_all:
@@ -376,7 +387,7 @@ class Generator:
         for f in f_all:
             for t in self.cell.tuples_for(f):
                 guard = _conj("OK_S", "!" + _phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), f"CE_{f.name}")
-                w.command(f"si_{f.name}act", guard, f"({f.phase}'=act)")
+                ctl(f"si_{f.name}act", guard, f"({f.phase}'=act)")
 
         w.comment("mitigation, step 1: switch the safety mode (Eq. 1)")
         grad_m = self.risk.mode_gradient
@@ -386,7 +397,7 @@ class Generator:
                     new = mitigation_update(grad_m, mode, o.target.safety_mode)
                     upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "mit1")]
                     guard = _conj("OK_S", f"{f.phase}=act", self._dp(f, "mit", o), f"{SAFETY_MODE_VARIABLE}={mode}")
-                    w.command(f"si_{o.name}safmod", guard, _assign(upd))
+                    ctl(f"si_{o.name}safmod", guard, _assign(upd))
 
         w.comment("mitigation, step 2: switch the activities (Eq. 1)")
         grad_a = self.risk.activity_gradient
@@ -394,7 +405,7 @@ class Generator:
             tuples = self.cell.tuples_for(f)
             if not any(o.event for o in f.mitigations):
                 for t in tuples:
-                    w.command(f"s_noop{f.name}mit", _conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
+                    ctl(f"s_noop{f.name}mit", _conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
                 continue
             for t in tuples:
                 for o in f.mitigations:
@@ -406,7 +417,7 @@ class Generator:
                         if new != current:
                             upd.append((actor.activity_variable, new))
                     guard = _conj("OK_S", f"{f.phase}=mit1", self._dp(f, "mit", o), self._tuple_guard(t))
-                    w.command(f"s_{f.name}{o.event}", guard, _assign([*upd, (f.phase, "mit2")]))
+                    ctl(f"s_{f.name}{o.event}", guard, _assign([*upd, (f.phase, "mit2")]))
 
         w.comment("mitigation, step 3: the safety function acts while the causal factor persists")
         for f in f_all:
@@ -414,16 +425,16 @@ class Generator:
                 base = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f.causal_factor)
                 if o.safety_function:
                     sf = _sf_predicate(o)
-                    w.command(f"si_{o.name}fun", _conj(base, f"!({sf})"), _assign((v, c.text) for v, c in o.safety_function) + "&" + PASS_TOKEN)
-                    w.command(f"si_{o.name}fun", _conj(base, f"({sf})"), PASS_TOKEN)
+                    ctl(f"si_{o.name}fun", _conj(base, f"!({sf})"), _assign((v, c.text) for v, c in o.safety_function) + "&" + PASS_TOKEN)
+                    ctl(f"si_{o.name}fun", _conj(base, f"({sf})"), PASS_TOKEN)
                 else:
-                    w.command(f"si_{o.name}fun", base, PASS_TOKEN)
+                    ctl(f"si_{o.name}fun", base, PASS_TOKEN)
 
         w.comment("mitigation, step 4: the causal factor is gone")
         for f in f_all:
             for o in f.mitigations:
                 guard = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f"!({f.causal_factor})")
-                w.command(f"si_{f.name}mit", guard, f"({f.phase}'=mit)")
+                ctl(f"si_{f.name}mit", guard, f"({f.phase}'=mit)")
 
         w.comment("resumption, step 1: switch the safety function off")
         for f in f_all:
@@ -432,7 +443,7 @@ class Generator:
                 if not o.safety_function or not active:
                     continue
                 guard = _conj("OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
-                w.command(f"si_{o.name}fun", guard, _assign((v, c.text) for v, c in o.safety_function))
+                ctl(f"si_{o.name}fun", guard, _assign((v, c.text) for v, c in o.safety_function))
 
         w.comment("resumption, step 2: switch to the most permissive safety mode the risk state allows (Eq. 2)")
         for f in f_all:
@@ -448,12 +459,12 @@ class Generator:
                             "OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!CE_{f.name}", f"!{f.causal_factor}",
                             *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
                         )
-                        w.command(f"si_{o.name}safmod", guard, _assign(upd))
+                        ctl(f"si_{o.name}safmod", guard, _assign(upd))
 
         w.comment("resumption, step 3: resume the activities (Eq. 2) and hand the turn on")
         for f in f_all:
             if not any(o.event for o in f.resumptions):
-                w.command(f"s_noop{f.name}res", _conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
+                ctl(f"s_noop{f.name}res", _conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
                 continue
             for rs in self._risk_states(f):
                 present = [g for g, grp in rs if grp != ("inact",)]
@@ -477,7 +488,7 @@ class Generator:
                             "OK_S", f"{f.phase}=res", self._dp(f, "res", o), f"!CE_{f.name}", f"!({f.causal_factor})",
                             *rs_guard, self._tuple_guard(t),
                         )
-                        w.command(f"s_{f.name}{o.event}", guard, _assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
+                        ctl(f"s_{f.name}{o.event}", guard, _assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
 
         w.comment("end of the cycle: switch the controllable actors off (also after a mishap)")
         off = self.risk.shutdown_activity
@@ -497,7 +508,7 @@ class Generator:
         return result
 
     # --------------------------------------------------------------- labels
-    def _labels(self, w: _Writer, family: Sequence[Configuration] | None) -> None:
+    def _labels(self, w: _Writer, family: Sequence[Configuration] | None, extra: Mapping[str, str]) -> None:
         """Labels for properties and for reading results per region of the state space."""
         w.comment("regions of the state space")
         w.line('label "MISHAP" = MISHAP;')
@@ -511,9 +522,8 @@ class Generator:
         for f in self.factors:
             w.line(f'label "{f.name}" = CE_{f.name};')
             w.line(f'label "RCE_{f.name}" = RCE_{f.name};')
-        for i, values in enumerate(self._family_values(family or [])):
-            names = [CONTROLLER_ENABLE, *self.cell.decisions()]
-            w.line(f'label "config_{i}" = ' + " & ".join(f"{n}={v}" for n, v in zip(names, values, strict=True)) + ";")
+        for name, formula in extra.items():
+            w.line(f'label "{name}" = {formula};')
         w.line()
 
     def _family_values(self, family: Sequence[Configuration]) -> list[tuple[int, ...]]:

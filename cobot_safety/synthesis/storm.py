@@ -25,6 +25,10 @@ import stormpy.pars
 
 from cobot_safety.synthesis.generator import GeneratedModel
 
+# Storm warns that the constant name T is also a keyword; the paper's models use
+# it anyway, and everything Storm rejects still surfaces as an exception.
+stormpy.developer.set_log_level(stormpy.developer.LogLevel.ERR)
+
 
 class StormError(RuntimeError):
     """Storm rejected a model or a property; the message carries Storm's own words."""

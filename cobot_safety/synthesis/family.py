@@ -1,0 +1,70 @@
+"""Many configurations, one model build.
+
+Building a model costs Storm far more than checking it, and most of that cost
+is per build, not per state.  So configurations are evaluated together: the
+decision parameters become state variables that never change, with one initial
+state per configuration.  Their reachable parts are disjoint, so every value
+in a configuration's part equals the value in that configuration's own model.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from cobot_safety.model.cell import CONTROLLER_ENABLE, Cell
+from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator, Setting
+from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+
+
+def config_key(config: Configuration) -> tuple[int, ...]:
+    """Configurations with the controller off are all the same model."""
+    return (0,) if not config.enabled else config.key()
+
+
+class FamilyModel:
+    """The built model of a family of configurations, read per configuration."""
+
+    def __init__(
+        self, cell: Cell, setting: Setting, constants: Mapping[str, float | int] | None,
+        configurations: Sequence[Configuration], extra_labels: Mapping[str, str] | None = None,
+        generator: Generator | None = None,
+    ) -> None:
+        unique: dict[tuple[int, ...], Configuration] = {}
+        for config in configurations:
+            unique.setdefault(config_key(config), config)
+        self.cell = cell
+        self.setting = setting
+        self.configurations = list(unique.values())
+        self._index = {key: i for i, key in enumerate(unique)}
+        generator = generator or Generator(cell)
+        self.generated: GeneratedModel = generator.generate(
+            setting, constants, family=self.configurations, extra_labels=extra_labels
+        )
+        self.built: Built = build(self.generated)
+        self._initial = self.built.states_with("init")
+        self._decisions = {name: self.built.variable(name) for name in (CONTROLLER_ENABLE, *cell.decisions())}
+
+    def part(self, config: Configuration) -> np.ndarray:
+        """Mask of the states of one configuration (read from the decision variables)."""
+        if config_key(config) not in self._index:
+            raise KeyError(f"configuration {config} is not in this family")
+        mask = np.ones(self.built.nr_states, dtype=bool)
+        for name, values in self._decisions.items():
+            mask &= values == config.value(name)
+        return mask
+
+    def initial(self, config: Configuration) -> int:
+        starts = np.flatnonzero(self.part(config) & self._initial)
+        if starts.size != 1:
+            raise RuntimeError(f"expected one initial state per configuration, found {starts.size}")
+        return int(starts[0])
+
+    def label(self, name: str) -> np.ndarray:
+        return self.built.states_with(name)
+
+    def check(self, formulas: Mapping[str, str]) -> dict[str, np.ndarray]:
+        """Value of each formula in every state."""
+        props = parse_properties(self.built, formulas.values())
+        return dict(zip(formulas, check_all(self.built, props), strict=True))

@@ -1,0 +1,290 @@
+"""Design-space search: Formula (6) with NSGA-II over the continuous parameters.
+
+The discrete options are enumerated exhaustively.  For each configuration the
+hard constraint of Formula (6) (no deadlock before the end of the cycle) is
+checked first; a configuration that violates it is out, whatever its other
+figures.  EvoChecker relaxes constraints when nothing satisfies them; this
+tool never does: if no configuration is feasible, it says so.
+
+For each feasible configuration, NSGA-II (pymoo) searches the open design
+parameters (the alarm intensities) for the three objectives
+
+* productivity: R_prod / (R_disruption + R_effort), maximised,
+* nuisance: R_nuisance, minimised,
+* risk: sum of s_f * R_risk_f, minimised,
+
+all accumulated over [0, T].  The model is built once per configuration with
+the parameters left symbolic; each candidate is then an instantiation, not a
+rebuild.  The union of all candidates gives the Pareto front.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+from pymoo.core.problem import Problem
+
+from cobot_safety.model.cell import Cell
+from cobot_safety.synthesis.design_space import all_configurations, describe, label
+from cobot_safety.synthesis.evaluate import property_suite
+from cobot_safety.synthesis.generator import Configuration, Generator, Setting
+from cobot_safety.synthesis.storm import Instantiator, build, check_all, parse_properties
+
+OBJECTIVES = ("productivity", "nuisance", "risk")
+
+
+@dataclass(frozen=True)
+class SearchSettings:
+    population: int = 24
+    generations: int = 12
+    seed: int = 1
+    max_risk: float | None = None
+    max_nuisance: float | None = None
+
+
+@dataclass
+class Candidate:
+    controller: dict[str, str]
+    label: str
+    parameters: dict[str, float]
+    productivity: float  # the ratio of Formula (6)
+    nuisance: float
+    risk: float
+    prod: float
+    disruption: float
+    effort: float
+    risk_factors: dict[str, float]
+
+    def objectives(self) -> np.ndarray:
+        """As minimisation objectives."""
+        return np.array([-self.productivity, self.nuisance, self.risk])
+
+
+@dataclass
+class Infeasible:
+    controller: dict[str, str]
+    label: str
+    reason: str
+
+
+@dataclass
+class SearchResult:
+    setting: Setting
+    constants: dict[str, float | int]
+    settings: SearchSettings
+    parameters: dict[str, tuple[float, float]]
+    front: list[Candidate]
+    candidates: int
+    infeasible: list[Infeasible]
+    chosen: Candidate | None
+    choice_rule: str
+
+
+class _ConfigurationModel:
+    """One configuration's parametric model, evaluated at many parameter points."""
+
+    def __init__(self, cell: Cell, generator: Generator, setting: Setting, constants: Mapping[str, float | int],
+                 config: Configuration) -> None:
+        self.cell, self.config = cell, config
+        model = generator.generate(setting, constants, configuration=config, open_parameters=True)
+        self.built = build(model, parametric=True)
+        suite = property_suite(cell, setting)
+        names = ["productivity", "disruption", "effort", "nuisance", "early_deadlock", *(f"risk_{f.name}" for f in cell.factors)]
+        self.names = names
+        self.properties = parse_properties(self.built, [suite[n] for n in names])
+        self.instantiator = Instantiator(self.built) if self.built.model.collect_all_parameters() else None  # type: ignore[attr-defined]
+        self.initial = int(self.built.model.initial_states[0])  # type: ignore[attr-defined]
+
+    def values(self, point: Mapping[str, float]) -> dict[str, float]:
+        model = self.instantiator.instantiate(point) if self.instantiator else None
+        if model is None:
+            raise ValueError("the model has no open parameters to search")
+        vectors = check_all(self.built, self.properties, model=model)
+        return {n: float(v[self.initial]) for n, v in zip(self.names, vectors, strict=True)}
+
+
+def _candidate(cell: Cell, config: Configuration, point: Mapping[str, float], v: Mapping[str, float]) -> Candidate:
+    scaling = cell.risk.rewards.risk_scaling
+    factors = {f.name: v[f"risk_{f.name}"] for f in cell.factors}
+    cost = v["disruption"] + v["effort"]
+    ratio = v["productivity"] / cost if cost > 0 else math.inf
+    return Candidate(
+        controller=describe(cell, config) or {}, label=label(cell, config), parameters=dict(point),
+        productivity=ratio, nuisance=v["nuisance"], risk=sum(scaling[k] * x for k, x in factors.items()),
+        prod=v["productivity"], disruption=v["disruption"], effort=v["effort"], risk_factors=factors,
+    )
+
+
+def non_dominated(candidates: Sequence[Candidate]) -> list[Candidate]:
+    """The Pareto-optimal candidates (minimising the objectives, productivity negated)."""
+    if not candidates:
+        return []
+    from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
+
+    front = NonDominatedSorting().do(np.array([c.objectives() for c in candidates]), only_non_dominated_front=True)
+    return [candidates[i] for i in sorted(front)]
+
+
+def choose(front: Sequence[Candidate]) -> Candidate | None:
+    """The knee of the front: the candidate closest to the ideal point after scaling each objective to [0, 1]."""
+    if not front:
+        return None
+    objs = np.array([c.objectives() for c in front])
+    low, high = objs.min(axis=0), objs.max(axis=0)
+    span = np.where(high > low, high - low, 1.0)
+    distance = np.linalg.norm((objs - low) / span, axis=1)
+    return front[int(np.argmin(distance))]
+
+
+class _Formula6Problem(Problem):
+    """Formula (6) for one configuration as a pymoo problem; remembers every candidate it evaluates."""
+
+    def __init__(self, cell: Cell, config: Configuration, model: _ConfigurationModel, names: list[str],
+                 lows: np.ndarray, highs: np.ndarray, settings: SearchSettings, found: list[Candidate]) -> None:
+        self.cell, self.config, self.model, self.names, self.settings, self.found = cell, config, model, names, settings, found
+        n_constr = int(settings.max_risk is not None) + int(settings.max_nuisance is not None)
+        super().__init__(n_var=len(names), n_obj=3, n_ieq_constr=n_constr, xl=lows, xu=highs)
+
+    def _evaluate(self, x: np.ndarray, out: dict, *args: object, **kwargs: object) -> None:
+        objs, constr = [], []
+        for row in x:
+            point = {n: float(v) for n, v in zip(self.names, row, strict=True)}
+            cand = _candidate(self.cell, self.config, point, self.model.values(point))
+            self.found.append(cand)
+            objs.append(cand.objectives())
+            g = []
+            if self.settings.max_risk is not None:
+                g.append(cand.risk - self.settings.max_risk)
+            if self.settings.max_nuisance is not None:
+                g.append(cand.nuisance - self.settings.max_nuisance)
+            constr.append(g)
+        out["F"] = np.array(objs)
+        if self.n_ieq_constr:
+            out["G"] = np.array(constr)
+
+
+CHOICE_RULE = "closest to the ideal point, each objective scaled to [0, 1] over the front"
+
+
+def search(
+    cell: Cell, setting: Setting, constants: Mapping[str, float | int], settings: SearchSettings,
+    progress: Callable[[str], None] = lambda _: None,
+) -> SearchResult:
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.optimize import minimize
+
+    open_params = {n: (p.low, p.high) for n, p in cell.process.parameters.items() if n not in constants}
+    if not open_params:
+        raise ValueError("every design parameter is fixed by --const; nothing to search")
+    names = list(open_params)
+    lows = np.array([open_params[n][0] for n in names])
+    highs = np.array([open_params[n][1] for n in names])
+    generator = Generator(cell)
+    configs = all_configurations(cell, include_none=False)
+    candidates: list[Candidate] = []
+    infeasible: list[Infeasible] = []
+    for index, config in enumerate(configs):
+        progress(f"[{index + 1}/{len(configs)}] {label(cell, config)}")
+        model = _ConfigurationModel(cell, generator, setting, constants, config)
+        centre = {n: float(v) for n, v in zip(names, (lows + highs) / 2, strict=True)}
+        deadlock = model.values(centre)["early_deadlock"]
+        if deadlock > 0:
+            infeasible.append(Infeasible(describe(cell, config) or {}, label(cell, config),
+                                         f"P[F deadlock & !final] = {deadlock:.6g} > 0 (hard constraint of Formula 6)"))
+            continue
+        found: list[Candidate] = []
+        problem = _Formula6Problem(cell, config, model, names, lows, highs, settings, found)
+        minimize(problem, NSGA2(pop_size=settings.population), ("n_gen", settings.generations),
+                 seed=settings.seed + index, verbose=False)
+        feasible = [c for c in found if (settings.max_risk is None or c.risk <= settings.max_risk)
+                    and (settings.max_nuisance is None or c.nuisance <= settings.max_nuisance)]
+        if not feasible:
+            infeasible.append(Infeasible(describe(cell, config) or {}, label(cell, config),
+                                         "no searched parameter point meets the risk/nuisance bounds"))
+        candidates.extend(feasible)
+    front = non_dominated(candidates)
+    return SearchResult(setting, dict(constants), settings, open_params, front, len(candidates), infeasible,
+                        choose(front), CHOICE_RULE)
+
+
+# ---------------------------------------------------------------- output
+def _row(c: Candidate) -> dict[str, object]:
+    row: dict[str, object] = {"controller": c.label}
+    row.update(c.parameters)
+    row.update(productivity=c.productivity, nuisance=c.nuisance, risk=c.risk, prod=c.prod,
+               disruption=c.disruption, effort=c.effort)
+    row.update({f"risk_{k}": v for k, v in c.risk_factors.items()})
+    return row
+
+
+def write_outputs(result: SearchResult, out: Path) -> dict[str, Path]:
+    """pareto.csv, pareto.json, pareto.png and chosen.json in ``out`` (written to temporary names first)."""
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"csv": out / "pareto.csv", "json": out / "pareto.json", "png": out / "pareto.png", "chosen": out / "chosen.json"}
+    rows = [_row(c) for c in result.front]
+    tmp_csv = paths["csv"].with_suffix(".csv.tmp")
+    with tmp_csv.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(rows[0]) if rows else ["controller"])
+        writer.writeheader()
+        writer.writerows(rows)
+    document = {
+        "setting": result.setting,
+        "constants": result.constants,
+        "search": {**asdict(result.settings), "algorithm": "NSGA-II (pymoo)", "parameters": result.parameters,
+                   "candidates_evaluated": result.candidates},
+        "objectives": {"productivity": "max R_prod/(R_disruption+R_effort) [C<=T]", "nuisance": "min R_nuisance [C<=T]",
+                       "risk": "min sum_f s_f R_risk_f [C<=T]"},
+        "hard_constraints": ["P[F deadlock & !final] = 0"],
+        "front": [asdict(c) for c in result.front],
+        "infeasible": [asdict(i) for i in result.infeasible],
+        "chosen": asdict(result.chosen) if result.chosen else None,
+        "choice_rule": result.choice_rule,
+    }
+    tmp_json = paths["json"].with_suffix(".json.tmp")
+    tmp_json.write_text(json.dumps(document, indent=2) + "\n")
+    tmp_png = paths["png"].with_suffix(".tmp.png")
+    plot_front(result, tmp_png)
+    tmp_chosen = paths["chosen"].with_suffix(".json.tmp")
+    chosen = {"chosen": document["chosen"], "choice_rule": result.choice_rule, "setting": result.setting,
+              "constants": result.constants}
+    tmp_chosen.write_text(json.dumps(chosen, indent=2) + "\n")
+    for tmp, final in ((tmp_csv, paths["csv"]), (tmp_json, paths["json"]), (tmp_png, paths["png"]), (tmp_chosen, paths["chosen"])):
+        tmp.replace(final)
+    return paths
+
+
+def plot_front(result: SearchResult, path: Path) -> None:
+    """Two projections of the 3D front, as in the paper's Fig. 18."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 6.5))
+    labels = sorted({c.label for c in result.front})
+    cmap = plt.get_cmap("tab20", max(len(labels), 1))
+    for i, name in enumerate(labels):
+        pts = [c for c in result.front if c.label == name]
+        short = name.replace("HC=", "").replace("HCres=", "").replace("HRW=", "").replace("HS=", "")
+        axes[0].scatter([c.risk for c in pts], [c.productivity for c in pts], s=18, color=cmap(i), label=short)
+        axes[1].scatter([c.nuisance for c in pts], [c.productivity for c in pts], s=18, color=cmap(i))
+    if result.chosen:
+        axes[0].scatter([result.chosen.risk], [result.chosen.productivity], s=120, facecolors="none", edgecolors="black", label="chosen")
+        axes[1].scatter([result.chosen.nuisance], [result.chosen.productivity], s=120, facecolors="none", edgecolors="black")
+    axes[0].set_xlabel("risk")
+    axes[1].set_xlabel("nuisance")
+    for ax in axes:
+        ax.set_ylabel("productivity / (disruption + effort)")
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"Pareto front ({result.setting}, T={result.constants.get('T', 'default')}, {len(result.front)} points)")
+    if labels:
+        fig.legend(loc="lower center", ncol=3, fontsize=7)
+        fig.subplots_adjust(bottom=0.36)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

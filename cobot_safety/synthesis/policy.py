@@ -1,0 +1,158 @@
+"""Extract the controller part of an optimal policy as a policy table (paper Sec. 6.1).
+
+The chosen configuration's model is built in the MDP setting and Storm
+computes an optimal memoryless scheduler for a safety objective (by default
+the mishap freedom of Formula 3: minimise the probability of a mishap before
+the cell is safe again).  In every reachable state where the controller has
+its turn, the table records what the scheduler's controller does.  Where
+several controller actions are optimal, the one generated first wins, so that
+equal situations get equal decisions.
+
+The table must be a function of what the controller observes: its monitored
+variables and its risk state.  Two reachable states that look the same to the
+controller but need different decisions make the controller unimplementable
+as specified; that is an error naming both states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from cobot_safety import __version__ as tool_version
+from cobot_safety.controller.table import Decision, PolicyTable
+from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, TOKEN_VARIABLE, TURN_VARIABLE, Cell
+from cobot_safety.model.risk import PHASES
+from cobot_safety.synthesis.design_space import describe
+from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator
+from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+
+OBJECTIVES = {
+    "mishap": ('Pmin=? [ !"SAFE" U "MISHAP" ]', "min", "minimise the probability of a mishap before the cell is safe (Formula 3)"),
+    "finish": ('Pmax=? [ F "final" ]', "max", "maximise the probability of finishing the cycle"),
+}
+TOLERANCE = 1e-9
+
+
+class PolicyConflict(RuntimeError):
+    """Two states the controller cannot tell apart need different decisions."""
+
+
+@dataclass
+class Extraction:
+    table: PolicyTable
+    model: GeneratedModel
+    built: Built
+    state_of_entry: dict[tuple[int, ...], int]  # table key -> a model state it came from
+    choice_of_state: dict[int, int]  # controller state -> chosen choice (row)
+
+
+def encodings(cell: Cell) -> dict[str, list[str]]:
+    """Value names of every variable the controller sees."""
+    result: dict[str, list[str]] = {SAFETY_MODE_VARIABLE: list(cell.risk.safety_modes)}
+    for actor in cell.process.actors.values():
+        result[actor.activity_variable] = list(cell.risk.activity_names)
+    for var in cell.process.variables.values():
+        if var.enum:
+            result[var.name] = list(cell.process.enums[var.enum])
+    for f in cell.factors:
+        result[f.phase] = list(PHASES)
+    return result
+
+
+def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | int], objective: str = "mishap",
+            figures: Mapping[str, object] | None = None) -> Extraction:
+    if not config.enabled:
+        raise ValueError("there is no controller to extract: the configuration is 'none'")
+    formula, direction, meaning = OBJECTIVES[objective]
+    model = Generator(cell).generate("mdp", constants, configuration=config)
+    built = build(model, choice_labels=True)
+    value = check_all(built, parse_properties(built, [formula]))[0]
+
+    monitored = list(cell.risk.interface.monitored)
+    phases = [f.phase for f in cell.factors]
+    controlled = set(cell.risk.interface.controlled)
+    names = [*monitored, *phases]
+    allowed_changes = controlled | set(phases) | {TURN_VARIABLE, TOKEN_VARIABLE}
+    all_vars = sorted(cell.state_variables())
+    vals = {name: built.variable(name) for name in all_vars}
+    turn = vals[TURN_VARIABLE]
+    matrix = built.model.transition_matrix  # type: ignore[attr-defined]
+    labeling = built.model.choice_labeling  # type: ignore[attr-defined]
+    order = _action_order(model)
+    at_turn = np.flatnonzero((turn == 0) & ~built.states_with("FINAL"))
+
+    table = PolicyTable(tuple(monitored), tuple(phases), tuple(cell.risk.interface.controlled), encodings(cell), {}, {})
+    origin: dict[tuple[int, ...], int] = {}
+    chosen: dict[int, int] = {}
+    for state in at_turn:
+        state = int(state)
+        options = []
+        for row in range(matrix.get_row_group_start(state), matrix.get_row_group_end(state)):
+            labels = labeling.get_labels_of_choice(row)
+            action = next(iter(labels)) if labels else ""
+            if action not in model.controller_actions:
+                continue
+            entries = [(e.column, e.value) for e in matrix.get_row(row)]
+            q = sum(p * value[succ] for succ, p in entries)
+            options.append((row, action, entries, q))
+        if not options:
+            continue  # no controller action here (e.g. a deadlock); nothing to deploy
+        best = min(o[3] for o in options) if direction == "min" else max(o[3] for o in options)
+        optimal = [o for o in options if abs(o[3] - best) <= TOLERANCE]
+        row, action, entries, _ = min(optimal, key=lambda o: order.get(o[1], len(order)))
+        if len(entries) != 1:
+            raise RuntimeError(f"controller action {action} in state {_describe(vals, state)} is not deterministic")
+        succ = entries[0][0]
+        changed = {n: int(vals[n][succ]) for n in all_vars if vals[n][succ] != vals[n][state]}
+        illegal = set(changed) - allowed_changes
+        if illegal:
+            raise PolicyConflict(
+                f"controller action {action} changes {', '.join(sorted(illegal))}, which the interface does not let it control "
+                f"(state {_describe(vals, state)})"
+            )
+        decision = Decision(
+            action,
+            tuple((n, changed[n]) for n in cell.risk.interface.controlled if n in changed),
+            tuple((n, changed[n]) for n in phases if n in changed),
+            ends_turn=int(vals[TURN_VARIABLE][succ]) != 0,
+        )
+        key = tuple(int(vals[n][state]) for n in names)
+        if key in table.entries and table.entries[key] != decision:
+            other = origin[key]
+            raise PolicyConflict(
+                "the controller cannot tell two states apart that need different decisions:\n"
+                f"  state {_describe(vals, other)} -> {table.entries[key].action}\n"
+                f"  state {_describe(vals, state)} -> {action}\n"
+                f"  both observe {dict(zip(names, key, strict=True))}"
+            )
+        table.entries[key] = decision
+        origin.setdefault(key, state)
+        chosen[state] = row
+
+    table.meta = {
+        "tool": f"cobot_safety {tool_version}",
+        "model": {"name": cell.risk.name, "sha256": model.sha256, "setting": "mdp", "states": built.nr_states,
+                  "risk_model": cell.risk.file, "process_model": cell.process.file},
+        "configuration": describe(cell, config),
+        "constants": dict(constants),
+        "scheduler": {"objective": objective, "property": formula, "meaning": meaning,
+                      "value_at_initial_state": float(value[int(built.model.initial_states[0])])},  # type: ignore[attr-defined]
+        "verified": dict(figures or {}),
+    }
+    return Extraction(table, model, built, origin, chosen)
+
+
+def _action_order(model: GeneratedModel) -> dict[str, int]:
+    """Rank of each action by its first command in the generated model."""
+    order: dict[str, int] = {}
+    for line in model.text.splitlines():
+        if line.startswith("[") and "]" in line:
+            order.setdefault(line[1:line.index("]")], len(order))
+    return order
+
+
+def _describe(vals: Mapping[str, np.ndarray], state: int) -> str:
+    return "{" + ", ".join(f"{n}={int(v[state])}" for n, v in sorted(vals.items())) + "}"
