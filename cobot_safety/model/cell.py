@@ -178,9 +178,9 @@ def _check_codes(cell: Cell) -> None:
 def _check_references(cell: Cell) -> None:
     actions = set(cell.process.actions)
     origin = cell.risk.rewards.origin
-    for name in cell.risk.rewards.actions:
+    for name, weights in cell.risk.rewards.actions.items():
         if name not in actions:
-            raise origin.error("actions of the process model", f"rewards for unknown action {name!r}")
+            raise weights.origin.error("an action of the process model", f"rewards for unknown action {name!r}")
     for f in cell.factors:
         for name in f.mishap.actions:
             if name not in actions:

@@ -54,7 +54,7 @@ def parse_code(src: Src, expected: str = "a PRISM expression") -> Code:
     try:
         tree = ex.parse(text)
     except ex.ExprError as err:
-        raise src.fail(expected, f"{err.message} at column {err.column} of {text!r}") from None
+        raise src.fail(expected, f"{text!r}, which has a syntax error at column {err.column}: {err.message}") from None
     return Code(text, origin_of(src), tree)
 
 

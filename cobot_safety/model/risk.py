@@ -98,6 +98,7 @@ class ActionWeights:
     prod: str
     prod_guard: Code | None
     risk: dict[str, float]
+    origin: Origin
 
 
 @dataclass(frozen=True)
@@ -317,7 +318,7 @@ def load_risk(path: Path) -> RiskModel:
             raise item["prod"].fail("one of the levels " + ", ".join(levels), repr(level))
         risk = {k: v.number() for k, v in item.get("risk", {}).only(*factor_names).items()}
         guard = parse_code(item["prod_guard"], "a guard") if item.has("prod_guard") else None
-        actions[action] = ActionWeights(level, guard, risk)
+        actions[action] = ActionWeights(level, guard, risk, origin_of(item))
     scaling_src = rw["risk_scaling"].only(*factor_names)
     scaling = {k: v.number() for k, v in scaling_src.items()}
     if set(scaling) != set(factor_names):

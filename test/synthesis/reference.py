@@ -51,7 +51,7 @@ def reference_text(setting: str, constants: Mapping[str, float | int]) -> str:
         pattern = re.compile(rf"const (int|double) {name}\s*(=[^;]*)?;")
         if not pattern.search(text):
             raise KeyError(f"the reference has no constant {name}")
-        text = pattern.sub(lambda m, v=value: f"const {m.group(1)} {name} = {v};", text, count=1)
+        text = pattern.sub(lambda m, n=name, v=value: f"const {m.group(1)} {n} = {v};", text, count=1)
     return text + LABELS
 
 
