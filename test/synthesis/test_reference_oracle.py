@@ -68,8 +68,8 @@ def compare(setting: str, constants: dict, configs) -> int:
 @needs_reference
 @pytest.mark.parametrize("setting", ["mdp", "dtmc"])
 def test_every_configuration_matches_the_reference(setting: str) -> None:
-    configs = all_configurations(CELL) if setting == "mdp" else all_configurations(CELL)[1:]
-    assert compare(setting, DEFAULTS, configs) == len(configs)
+    configs = all_configurations(CELL)
+    assert compare(setting, DEFAULTS, configs) == len(configs) == 37
 
 
 @needs_reference
@@ -79,6 +79,4 @@ def test_constant_variants_match_the_reference(variant: str, setting: str) -> No
     configs = all_configurations(CELL)
     # none, the all-stop controller, the most productive one, and hand-guided HC (early deadlocks)
     picked = [configs[0], configs[1], configs[12], configs[-1], configs[26]]
-    if setting == "dtmc":
-        picked = picked[1:]
     compare(setting, VARIANTS[variant], picked)
