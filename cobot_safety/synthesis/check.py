@@ -108,6 +108,9 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
         labels[f"act_{n}"] = f"{p}=act"
         labels[f"mit_{n}"] = f"{p}=mit"
         labels[f"inact_{n}"] = f"{p}=inact"
+        # premises of the handling requirements: after a mishap the cycle is over, nothing is owed
+        labels[f"handling_{n}"] = f"{p}=act & !MISHAP"
+        labels[f"mitigated_{n}"] = f"{p}=mit & !MISHAP"
         labels[f"detect_{n}"] = f"TURN_S & !MISHAP & CE_{n} & ({p}=inact | {p}=mit | {p}=res)"
         labels[f"respond_{n}"] = f"TURN_S & !MISHAP & CE_{n} & RCE_{n} & ({p}=inact | {p}=mit | {p}=res)"
         reqs += [
@@ -123,13 +126,13 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
                         ">=", 1.0, premise=f"respond_{n}"),
             Requirement(f"{n}_mitigated", "correctness", f"once {n} is detected, it is mitigated",
                         f"AG({n} -> P>={thresholds.p_handle} [F mitigated])", f'P{mn}=? [F "mit_{n}"]',
-                        ">=", thresholds.p_handle, premise=f"act_{n}"),
+                        ">=", thresholds.p_handle, premise=f"handling_{n}"),
             Requirement(f"{n}_resumed", "correctness", f"once {n} is mitigated, the controller resumes",
                         f"AG(mitigated -> P>={thresholds.p_handle} [F inactive])", f'P{mn}=? [F "inact_{n}"]',
-                        ">=", thresholds.p_handle, premise=f"mit_{n}"),
+                        ">=", thresholds.p_handle, premise=f"mitigated_{n}"),
             Requirement(f"{n}_finishes", "correctness", f"after {n} the cycle can still finish",
                         f"AG({n} -> P>={thresholds.p_resume} [F final])", f'P{mn}=? [F "final"]',
-                        ">=", thresholds.p_resume, premise=f"act_{n}"),
+                        ">=", thresholds.p_resume, premise=f"handling_{n}"),
         ]
     reqs += [
         Requirement("mishap_free", "correctness", "mishap freedom is likely", f"P>{thresholds.p_mishap_free} [G !mishap]",
