@@ -52,7 +52,6 @@ class Requirement:
     compare: str
     threshold: float
     premise: str | None = None  # label of the states a universal property ranges over
-    worst: str = "min"  # how the states of the premise aggregate
 
 
 @dataclass
@@ -174,7 +173,7 @@ class Checker:
                         report.results.append(Result(r, None, True, 0, 0))
                         continue
                     ok = np.array([_COMPARE[r.compare](v, r.threshold) for v in states])
-                    worst = float(states.min() if r.worst == "min" else states.max())
+                    worst = float(states.min() if r.compare in (">", ">=") else states.max())
                     report.results.append(Result(r, worst, bool(ok.all()), int(states.size), int((~ok).sum())))
             reports.append(report)
         return reports

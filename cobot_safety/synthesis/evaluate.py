@@ -25,20 +25,19 @@ from cobot_safety.synthesis.design_space import describe
 from cobot_safety.synthesis.family import FamilyModel
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
 
-REWARDS = ("productivity", "nuisance", "disruption", "effort")
 _REWARD_MODEL = {"productivity": "prod", "nuisance": "nuisance", "disruption": "disruption", "effort": "effort"}
 
 
 def property_suite(cell: Cell, setting: Setting) -> dict[str, str]:
     """Name -> PCTL formula of every figure, in the setting's quantification."""
-    best, worst = ("max", "max") if setting == "mdp" else ("", "")
-    suite = {name: f'R{{"{model}"}}{best}=? [C<=T]' for name, model in _REWARD_MODEL.items()}
+    q = "max" if setting == "mdp" else ""  # the environment's choices resolved to the maximum
+    suite = {name: f'R{{"{model}"}}{q}=? [C<=T]' for name, model in _REWARD_MODEL.items()}
     for f in cell.factors:
-        suite[f"risk_{f.name}"] = f'R{{"risk_{f.name}"}}{worst}=? [C<=T]'
-    suite["p_finish"] = f'P{best}=? [F "final"]'
+        suite[f"risk_{f.name}"] = f'R{{"risk_{f.name}"}}{q}=? [C<=T]'
+    suite["p_finish"] = f'P{q}=? [F "final"]'
     # Formula (3): P_min [ !MISHAP W SAFE ] = 1 - P_max [ !SAFE U MISHAP ] (MISHAP implies !SAFE).
-    suite["mishap_before_safe"] = f'P{worst}=? [ !"SAFE" U "MISHAP" ]'
-    suite["early_deadlock"] = f'P{worst}=? [ F ("deadlock" & !"FINAL") ]'
+    suite["mishap_before_safe"] = f'P{q}=? [ !"SAFE" U "MISHAP" ]'
+    suite["early_deadlock"] = f'P{q}=? [ F ("deadlock" & !"FINAL") ]'
     return suite
 
 
