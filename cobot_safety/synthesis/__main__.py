@@ -24,6 +24,8 @@ from cobot_safety.synthesis.design_space import (
     parse_controller,
 )
 from cobot_safety.synthesis.generator import Configuration
+from cobot_safety.synthesis.policy import PolicyConflict
+from cobot_safety.synthesis.storm import StormError
 
 DEFAULT_MODEL = Path(__file__).resolve().parents[2] / "config" / "workcell" / "risk-model.yaml"
 
@@ -245,6 +247,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        print(f"error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except (StormError, PolicyConflict) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":
