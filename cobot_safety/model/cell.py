@@ -12,7 +12,6 @@ import itertools
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.model.code import Code
 from cobot_safety.model.process import CONTROLLER_TURN, Actor, ProcessModel, load_process
 from cobot_safety.model.risk import PHASES, Factor, Option, RiskModel, load_risk
 
@@ -95,16 +94,6 @@ class Cell:
 
     def scope(self) -> set[str]:
         return self.state_variables() | self.value_names() | set(self.risk.predicates) | self.generated_formulas()
-
-    def variable_range(self, name: str) -> tuple[int, int]:
-        if name in self.process.variables:
-            v = self.process.variables[name]
-            return v.low, v.high
-        if name == SAFETY_MODE_VARIABLE:
-            return 0, len(self.risk.safety_modes) - 1
-        if any(a.activity_variable == name for a in self.process.actors.values()):
-            return 0, len(self.risk.activities) - 1
-        raise KeyError(name)
 
 
 def _check_unique(cell: Cell) -> None:
@@ -209,4 +198,4 @@ def load_cell(risk_model: Path) -> Cell:
     return cell
 
 
-__all__ = ["Cell", "Code", "load_cell", "decision_name", "option_id"]
+__all__ = ["Cell", "load_cell", "decision_name", "option_id"]

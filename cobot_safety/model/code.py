@@ -56,8 +56,3 @@ def parse_code(src: Src, expected: str = "a PRISM expression") -> Code:
     except ex.ExprError as err:
         raise src.fail(expected, f"{text!r}, which has a syntax error at column {err.column}: {err.message}") from None
     return Code(text, origin_of(src), tree)
-
-
-def code_from_text(text: str, origin: Origin) -> Code:
-    """Build a :class:`Code` from text the project itself composed."""
-    return Code(text, origin, ex.parse(text))

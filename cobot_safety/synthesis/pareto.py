@@ -36,8 +36,6 @@ from cobot_safety.synthesis.evaluate import property_suite
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
 from cobot_safety.synthesis.storm import Instantiator, build, check_all, parse_properties
 
-OBJECTIVES = ("productivity", "nuisance", "risk")
-
 
 @dataclass(frozen=True)
 class SearchSettings:

@@ -81,10 +81,6 @@ class Built:
             counts[state] = sum(len(matrix.get_row(row)) for row in range(start, end))
         return counts
 
-    def choice_labels(self) -> list[set[str]]:
-        labeling = self.model.choice_labeling  # type: ignore[attr-defined]
-        return [set(labeling.get_labels_of_choice(c)) for c in range(self.model.nr_choices)]  # type: ignore[attr-defined]
-
 
 def build(model: GeneratedModel, parametric: bool = False, choice_labels: bool = False) -> Built:
     """Build the full reachable state space with all labels, rewards and state valuations."""
@@ -124,18 +120,6 @@ def check_all(built: Built, properties: list[object], model: object | None = Non
             raise StormError(f"Storm could not check {prop}: {exc}") from None
         results.append(np.asarray(result.get_value_vector(), dtype=float))
     return results
-
-
-def scheduler_choices(built: Built, formula: str) -> tuple[np.ndarray, list[int]]:
-    """Values of an unbounded MDP property and, per state, the choice an optimal memoryless scheduler takes."""
-    prop = parse_properties(built, [formula])[0]
-    try:
-        result = stormpy.model_checking(built.model, prop, extract_scheduler=True)
-    except RuntimeError as exc:
-        raise StormError(f"Storm could not synthesise a scheduler for {formula}: {exc}") from None
-    scheduler = result.scheduler
-    choices = [scheduler.get_choice(s).get_deterministic_choice() for s in range(built.nr_states)]
-    return np.asarray(result.get_value_vector(), dtype=float), choices
 
 
 class Instantiator:
