@@ -23,6 +23,7 @@ from cobot_safety.synthesis.design_space import (
     parse_constants,
     parse_controller,
 )
+from cobot_safety.synthesis.family import available_cores
 from cobot_safety.synthesis.generator import Configuration
 from cobot_safety.synthesis.policy import PolicyConflict
 from cobot_safety.synthesis.storm import StormError
@@ -63,7 +64,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     configs, as_list = _configurations(cell, args)
     start = time.perf_counter()
     _progress(f"evaluating {len(configs)} configuration(s) in the {args.setting} setting ...")
-    figures = Evaluator(cell, args.setting, constants).evaluate(configs)
+    figures = Evaluator(cell, args.setting, constants, jobs=args.jobs).evaluate(configs)
     _progress(f"done in {time.perf_counter() - start:.2f} s")
     data = [f.to_json() for f in figures]
     if args.json:
@@ -195,6 +196,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="figures of configurations (Table 6, Formula 3)")
     common(p)
     controller(p)
+    p.add_argument("--jobs", type=int, default=available_cores(), help="processes to split the configurations over (default: the cores)")
     p.add_argument("--json", action="store_true", help="JSON on stdout")
     p.set_defaults(run=cmd_evaluate)
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.design_space import describe
-from cobot_safety.synthesis.family import FamilyModel
+from cobot_safety.synthesis.family import FamilyModel, map_chunks
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
 
 _REWARD_MODEL = {"productivity": "prod", "nuisance": "nuisance", "disruption": "disruption", "effort": "effort"}
@@ -75,13 +75,19 @@ def _aggregate(values: np.ndarray) -> dict[str, float | None]:
 class Evaluator:
     """Evaluates configurations of one cell under one setting and one set of constants."""
 
-    def __init__(self, cell: Cell, setting: Setting, constants: Mapping[str, float | int] | None = None) -> None:
+    def __init__(self, cell: Cell, setting: Setting, constants: Mapping[str, float | int] | None = None,
+                 jobs: int = 1) -> None:
         self.cell = cell
         self.setting = setting
         self.constants = dict(constants or {})
         self.generator = Generator(cell)
+        self.jobs = jobs
 
     def evaluate(self, configurations: Sequence[Configuration]) -> list[Figures]:
+        """Figures of each configuration; with ``jobs`` > 1 the configurations are split over processes."""
+        return map_chunks(self._evaluate_family, configurations, self.jobs)
+
+    def _evaluate_family(self, configurations: list[Configuration]) -> list[Figures]:
         family = FamilyModel(self.cell, self.setting, self.constants, configurations, generator=self.generator)
         values = family.check(property_suite(self.cell, self.setting))
         rows = family.built.row_counts()

@@ -9,13 +9,39 @@ in a configuration's part equals the value in that configuration's own model.
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+import multiprocessing
+import os
+from typing import Callable, Mapping, Sequence, TypeVar
 
 import numpy as np
 
 from cobot_safety.model.cell import CONTROLLER_ENABLE, Cell
 from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator, Setting
 from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+def available_cores() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def map_chunks(function: Callable[[list[T]], list[R]], items: Sequence[T], jobs: int) -> list[R]:
+    """``function`` over interleaved chunks of ``items`` in ``jobs`` forked processes; results in item order.
+
+    Each chunk is its own family, so the builds run side by side on the cores.
+    """
+    jobs = max(1, min(jobs, len(items)))
+    if jobs == 1:
+        return function(list(items))
+    chunks = [list(items[i::jobs]) for i in range(jobs)]
+    with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        results = pool.map(function, chunks)
+    merged: list[R] = [None] * len(items)  # type: ignore[list-item]
+    for i, chunk_results in enumerate(results):
+        merged[i::jobs] = chunk_results
+    return merged
 
 
 def config_key(config: Configuration) -> tuple[int, ...]:

@@ -22,9 +22,9 @@ REPO = Path(__file__).resolve().parents[2]
 PRISM_SECONDS = 29.0
 
 
-def time_cli(setting: str) -> float:
+def time_cli(setting: str, *extra: str) -> float:
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "cobot_safety.synthesis", "evaluate", "--all", "--json", "--setting", setting],
+    subprocess.run([sys.executable, "-m", "cobot_safety.synthesis", "evaluate", "--all", "--json", "--setting", setting, *extra],
                    cwd=REPO, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return time.perf_counter() - start
 
@@ -48,10 +48,14 @@ def main() -> None:
     args = parser.parse_args()
     print(f"evaluate --all, 37 configurations, {args.repeat} runs each (wall time, whole command incl. interpreter start)")
     for setting in ("mdp", "dtmc"):
-        cli = [time_cli(setting) for _ in range(args.repeat)]
+        cli, single = [], []
+        for _ in range(args.repeat):  # interleaved, so both see the same machine
+            cli.append(time_cli(setting))
+            single.append(time_cli(setting, "--jobs", "1"))
         naive = time_one_build_per_configuration(setting)
         best, median = min(cli), statistics.median(cli)
         print(f"  {setting:4s}: evaluate --all  best {best:6.2f} s  median {median:6.2f} s  "
+              f"(--jobs 1: median {statistics.median(single):6.2f} s) "
               f"| one build per configuration (in-process) {naive:6.2f} s  -> {naive / median:4.1f}x slower")
         print(f"        vs PRISM 4.8.1 ({PRISM_SECONDS:.0f} s): {PRISM_SECONDS / median:4.1f}x faster (median), "
               f"{PRISM_SECONDS / best:4.1f}x (best)")
