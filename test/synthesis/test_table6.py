@@ -27,3 +27,11 @@ def test_table_6(cell: Cell) -> None:
         assert (round(fig.productivity, 2), round(fig.risk)) == TABLE6[key], (chosen, fig.productivity, fig.risk)
         seen.add(key)
     assert seen == set(TABLE6)
+
+
+def test_splitting_over_processes_keeps_order_and_figures(cell: Cell) -> None:
+    configs = all_configurations(cell)[::5]
+    one = Evaluator(cell, "dtmc", {"T": 20}).evaluate(configs)
+    two = Evaluator(cell, "dtmc", {"T": 20}, jobs=2).evaluate(configs)
+    assert [f.to_json() for f in one] == [f.to_json() for f in two]
+    assert [f.controller for f in two] == [describe(cell, c) for c in configs]
