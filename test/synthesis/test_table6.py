@@ -30,8 +30,15 @@ def test_table_6(cell: Cell) -> None:
 
 
 def test_splitting_over_processes_keeps_order_and_figures(cell: Cell) -> None:
+    """Bounded rewards and counts are the same; unbounded probabilities agree within the solver's
+    precision (value iteration stops on a criterion over the whole family it runs on)."""
     configs = all_configurations(cell)[::5]
     one = Evaluator(cell, "dtmc", {"T": 20}).evaluate(configs)
     two = Evaluator(cell, "dtmc", {"T": 20}, jobs=2).evaluate(configs)
-    assert [f.to_json() for f in one] == [f.to_json() for f in two]
     assert [f.controller for f in two] == [describe(cell, c) for c in configs]
+    for a, b in zip(one, two, strict=True):
+        for key in ("productivity", "risk", "nuisance", "disruption", "effort", "states", "transitions", "hazard_states"):
+            assert getattr(a, key) == getattr(b, key), key
+        assert abs(a.p_finish - b.p_finish) < 1e-6
+        for agg in ("min", "mean", "max"):
+            assert abs(a.mishap_freedom[agg] - b.mishap_freedom[agg]) < 1e-6
