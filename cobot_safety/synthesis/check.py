@@ -52,6 +52,7 @@ class Requirement:
     compare: str
     threshold: float
     premise: str | None = None  # label of the states a universal property ranges over
+    initial_label: str | None = None  # read this label at the initial state instead of asking Storm
 
 
 @dataclass
@@ -96,9 +97,8 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
                     f'P{mx}=? [F "final"]', ">", 0.0),
         Requirement("no_early_deadlock", "well-formedness", "no deadlock before the end of the cycle",
                     "not EF(deadlock & !final)", f'P{mx}=? [F ("deadlock" & !"FINAL")]', "=", 0.0),
-        # read from the label at each initial state, not a Storm query
         Requirement("initial_not_final", "well-formedness", "no initial state is final", "forall s: !final | !init",
-                    '"FINAL" at the initial state', "=", 0.0),
+                    '"FINAL" at the initial state', "=", 0.0, initial_label="FINAL"),
     ]
     for f in cell.factors:
         n, p = f.name, f.phase
@@ -152,16 +152,14 @@ class Checker:
     def check(self, configurations: Sequence[Configuration]) -> list[Report]:
         reqs, labels = requirements(self.cell, self.setting, self.thresholds)
         family = FamilyModel(self.cell, self.setting, self.constants, configurations, extra_labels=labels)
-        queries = {r.id: r.formula for r in reqs if r.id != "initial_not_final"}
-        values = family.check(queries)
-        final = family.label("FINAL")
+        values = family.check({r.id: r.formula for r in reqs if r.initial_label is None})
         reports = []
         for config in configurations:
             report = Report(describe(self.cell, config), label(self.cell, config))
             part, s0 = family.part(config), family.initial(config)
             for r in reqs:
-                if r.id == "initial_not_final":
-                    value = float(final[s0])
+                if r.initial_label is not None:
+                    value = float(family.label(r.initial_label)[s0])
                     report.results.append(Result(r, value, _COMPARE[r.compare](value, r.threshold)))
                 elif r.premise is None:
                     value = float(values[r.id][s0])

@@ -71,15 +71,20 @@ class FamilyModel:
         self.built: Built = build(self.generated)
         self._initial = self.built.states_with("init")
         self._decisions = {name: self.built.variable(name) for name in (CONTROLLER_ENABLE, *cell.decisions())}
+        self._parts: dict[tuple[int, ...], np.ndarray] = {}
+        self._labels: dict[str, np.ndarray] = {}
 
     def part(self, config: Configuration) -> np.ndarray:
         """Mask of the states of one configuration (read from the decision variables)."""
-        if config_key(config) not in self._index:
+        key = config_key(config)
+        if key not in self._index:
             raise KeyError(f"configuration {config} is not in this family")
-        mask = np.ones(self.built.nr_states, dtype=bool)
-        for name, values in self._decisions.items():
-            mask &= values == config.value(name)
-        return mask
+        if key not in self._parts:
+            mask = np.ones(self.built.nr_states, dtype=bool)
+            for name, values in self._decisions.items():
+                mask &= values == config.value(name)
+            self._parts[key] = mask
+        return self._parts[key]
 
     def initial(self, config: Configuration) -> int:
         starts = np.flatnonzero(self.part(config) & self._initial)
@@ -88,7 +93,9 @@ class FamilyModel:
         return int(starts[0])
 
     def label(self, name: str) -> np.ndarray:
-        return self.built.states_with(name)
+        if name not in self._labels:
+            self._labels[name] = self.built.states_with(name)
+        return self._labels[name]
 
     def check(self, formulas: Mapping[str, str]) -> dict[str, np.ndarray]:
         """Value of each formula in every state."""

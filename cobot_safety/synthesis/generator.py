@@ -216,7 +216,7 @@ class Generator:
         w.comment("uncontrollable parameters")
         for name, const in p.constants.items():
             value = _fmt(overrides[name]) if name in overrides else const.value.text
-            w.line(f"const {const.type} {name} = {value}; // {const.doc}".rstrip(" /"))
+            w.line(f"const {const.type} {name} = {value};" + (f" // {const.doc}" if const.doc else ""))
         w.line()
         w.comment("enumerations")
         for enum, values in p.enums.items():
