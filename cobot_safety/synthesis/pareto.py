@@ -1,10 +1,19 @@
 """Design-space search: Formula (6) with NSGA-II over the continuous parameters.
 
-The discrete options are enumerated exhaustively.  For each configuration the
-hard constraint of Formula (6) (no deadlock before the end of the cycle) is
-checked first; a configuration that violates it is out, whatever its other
-figures.  EvoChecker relaxes constraints when nothing satisfies them; this
-tool never does: if no configuration is feasible, it says so.
+The discrete options are enumerated exhaustively.  Every configuration must
+first meet the well-formedness constraints of Table 3 (phi_wf): the cycle can
+finish, nothing deadlocks before its end (the hard constraint of Formula 6),
+no initial state is final, and every factor can occur and is not inevitable.
+The paper's synthesis only considers policies that fulfil phi_wf; a
+configuration under which a factor can no longer occur (HS=stopped makes HC
+undetectable, since HC is only detected in a permissive safety mode) has
+handlers that nothing could ever exercise, in the model or in the twin.  The
+constraints are qualitative, so they are checked once, at the centre of the
+parameter ranges: inside the open ranges no branch probability reaches 0 or 1,
+and the graph of the model does not change.  A configuration that violates
+one is out, whatever its other figures.  EvoChecker relaxes constraints when
+nothing satisfies them; this tool never does: if no configuration is
+feasible, it says so.
 
 For each feasible configuration, NSGA-II (pymoo) searches the open design
 parameters (the alarm intensities) for the three objectives
@@ -31,6 +40,7 @@ import numpy as np
 from pymoo.core.problem import Problem
 
 from cobot_safety.model.cell import Cell
+from cobot_safety.synthesis.check import Checker
 from cobot_safety.synthesis.design_space import all_configurations, describe, label
 from cobot_safety.synthesis.evaluate import property_suite
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
@@ -167,6 +177,25 @@ class _Formula6Problem(Problem):
             out["G"] = np.array(constr)
 
 
+def well_formedness_violations(cell: Cell, setting: Setting, constants: Mapping[str, float | int],
+                               configs: Sequence[Configuration]) -> dict[tuple[int, ...], list[str]]:
+    """For every configuration, the well-formedness requirements of Table 3 it violates, as
+    'text (property = value)'; empty when it meets them all."""
+    reports = Checker(cell, setting, constants).check(configs)
+    result: dict[tuple[int, ...], list[str]] = {}
+    for config, report in zip(configs, reports, strict=True):
+        result[config.key()] = [
+            f"{r.requirement.text} ({r.requirement.paper}: {r.requirement.formula} = {r.value:.6g})"
+            for r in report.results if r.requirement.group == "well-formedness" and not r.holds
+        ]
+    return result
+
+
+HARD_CONSTRAINTS = [
+    "the well-formedness constraints of Table 3: EF final; not EF(deadlock & !final) (Formula 6); "
+    "no initial state is final; for every factor f: EF(f & !final) and not AF f",
+]
+
 CHOICE_RULE = "closest to the ideal point, each objective scaled to [0, 1] over the front"
 
 
@@ -185,17 +214,18 @@ def search(
     highs = np.array([open_params[n][1] for n in names])
     generator = Generator(cell)
     configs = all_configurations(cell, include_none=False)
+    centre = {n: float(v) for n, v in zip(names, (lows + highs) / 2, strict=True)}
+    progress(f"checking the well-formedness constraints (Table 3) of {len(configs)} configurations")
+    violations = well_formedness_violations(cell, setting, {**constants, **centre}, configs)
     candidates: list[Candidate] = []
     infeasible: list[Infeasible] = []
     for index, config in enumerate(configs):
+        if violations[config.key()]:
+            infeasible.append(Infeasible(describe(cell, config) or {}, label(cell, config),
+                                         "violates " + "; ".join(violations[config.key()])))
+            continue
         progress(f"[{index + 1}/{len(configs)}] {label(cell, config)}")
         model = _ConfigurationModel(cell, generator, setting, constants, config)
-        centre = {n: float(v) for n, v in zip(names, (lows + highs) / 2, strict=True)}
-        deadlock = model.values(centre)["early_deadlock"]
-        if deadlock > 0:
-            infeasible.append(Infeasible(describe(cell, config) or {}, label(cell, config),
-                                         f"P[F deadlock & !final] = {deadlock:.6g} > 0 (hard constraint of Formula 6)"))
-            continue
         found: list[Candidate] = []
         problem = _Formula6Problem(cell, config, model, names, lows, highs, settings, found)
         minimize(problem, NSGA2(pop_size=settings.population), ("n_gen", settings.generations),
@@ -238,7 +268,7 @@ def write_outputs(result: SearchResult, out: Path) -> dict[str, Path]:
                    "candidates_evaluated": result.candidates},
         "objectives": {"productivity": "max R_prod/(R_disruption+R_effort) [C<=T]", "nuisance": "min R_nuisance [C<=T]",
                        "risk": "min sum_f s_f R_risk_f [C<=T]"},
-        "hard_constraints": ["P[F deadlock & !final] = 0"],
+        "hard_constraints": HARD_CONSTRAINTS,
         "front": [asdict(c) for c in result.front],
         "infeasible": [asdict(i) for i in result.infeasible],
         "chosen": asdict(result.chosen) if result.chosen else None,

@@ -40,3 +40,15 @@ def test_nothing_feasible_is_said_and_not_relaxed(tmp_path: Path) -> None:
     assert "no configuration satisfies the hard constraints; nothing was relaxed" in done.stderr
     assert json.loads(done.stdout)["feasible"] == 0
     assert not out.exists()
+
+
+def test_configurations_that_break_well_formedness_are_out(cell) -> None:
+    """HS=stopped makes HC undetectable (HC needs a permissive mode): Table 3 asks EF(HC & !final)."""
+    from cobot_safety.synthesis.design_space import parse_controller
+    from cobot_safety.synthesis.pareto import well_formedness_violations
+
+    stops = parse_controller(cell, "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=stopped")
+    limits = parse_controller(cell, "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=pflim")
+    found = well_formedness_violations(cell, "dtmc", {"alarmIntensity1": 0.5, "alarmIntensity2": 0.5}, [stops, limits])
+    assert any(v.startswith("HC can occur during a cycle (EF(HC & !final)") for v in found[stops.key()])
+    assert found[limits.key()] == []
