@@ -94,12 +94,14 @@ $(MSGS_STAMP): $(DEPS_STAMP) $(MSG_INPUTS)
 	touch $@
 
 # An editable install skips setup.py's data_files, so the ament index marker
-# and the manifest (what ament_index_python looks for) are installed here.
+# and the manifest (what ament_index_python looks for) are installed here, and
+# the checkout's config/ is linked where an installed package keeps it.
 $(PROJECT_STAMP): $(DEPS_STAMP) setup.py package.xml requirements.txt resource/cobot_safety
 	$(PIP) install -q --no-build-isolation --no-deps -e .
 	install -D -m 644 resource/cobot_safety \
 	  $(VENV)/share/ament_index/resource_index/packages/cobot_safety
 	install -D -m 644 package.xml $(VENV)/share/cobot_safety/package.xml
+	ln -sfn $(CURDIR)/config $(VENV)/share/cobot_safety/config
 	touch $@
 
 test: setup

@@ -14,6 +14,16 @@ HERE = Path(__file__).resolve().parent
 PACKAGE = "cobot_safety"
 
 
+def config_files() -> list[tuple[str, list[str]]]:
+    """Every file under config/, for share/cobot_safety/config/<same folders>."""
+    groups: dict[str, list[str]] = {}
+    for path in sorted((HERE / "config").rglob("*")):
+        if path.is_file():
+            rel = path.relative_to(HERE)
+            groups.setdefault(str(Path("share", PACKAGE, rel.parent)), []).append(str(rel))
+    return list(groups.items())
+
+
 def pinned_requirements() -> list[str]:
     """The requirement lines of requirements.txt, without comments, and
     without setuptools, which is needed to build this package, not to run it."""
@@ -36,6 +46,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
         ("share/" + PACKAGE, ["package.xml"]),
+        *config_files(),
     ],
     python_requires="==3.11.*",
     install_requires=pinned_requirements(),

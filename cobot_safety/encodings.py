@@ -83,6 +83,39 @@ class AccidentKind(IntEnum):
     WS = 2
 
 
+class WorkpiecePlace(IntEnum):
+    """Where a workpiece event happened (WorkpieceEvent.place)."""
+
+    LEFT = 0
+    RIGHT = 1
+    GRIPPER = 2
+
+
+class WorkpieceAction(IntEnum):
+    """What happened to the workpiece (WorkpieceEvent.action)."""
+
+    PLACED = 0
+    TAKEN = 1
+    WELDED = 2
+
+
+class StepKind(IntEnum):
+    """What a lockstep clock message asks (SimStep.kind)."""
+
+    MATCH = 0
+    STEP = 1
+    STOP = 2
+
+
+class AckKind(IntEnum):
+    """What a lockstep member answers (StepAck.kind)."""
+
+    DECLARE = 0
+    MATCHED = 1
+    DONE = 2
+    STOPPED = 3
+
+
 DEFAULT_NEAR_THRESHOLD_M = 2.0
 DEFAULT_CLOSE_THRESHOLD_M = 0.5
 
@@ -98,6 +131,10 @@ MESSAGE_CONSTANTS: dict[str, tuple[type[IntEnum], ...]] = {
     "OperatorNotification": (NotificationChannel, NotificationSignal),
     "RiskState": (FactorPhase,),
     "AccidentEvent": (AccidentKind,),
+    "WorkpieceEvent": (WorkpiecePlace, WorkpieceAction),
+    "ProcessStatus": (),
+    "SimStep": (StepKind,),
+    "StepAck": (AckKind,),
 }
 
 

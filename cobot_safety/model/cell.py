@@ -68,6 +68,20 @@ class Cell:
             result[decision_name(f, "res")] = tuple(option_id(f, o) for o in f.resumptions)
         return result
 
+    def variable_values(self) -> dict[str, tuple[str, ...]]:
+        """The value names of every enumerated state variable (index = value): safety mode,
+        activities, factor phases and the process's enumerated variables.  The one home of
+        these names; the policy table and the message bindings take them from here."""
+        result: dict[str, tuple[str, ...]] = {SAFETY_MODE_VARIABLE: tuple(self.risk.safety_modes)}
+        for actor in self.process.actors.values():
+            result[actor.activity_variable] = self.risk.activity_names
+        for var in self.process.variables.values():
+            if var.enum:
+                result[var.name] = self.process.enums[var.enum]
+        for f in self.factors:
+            result[f.phase] = tuple(PHASES)
+        return result
+
     def generated_formulas(self) -> set[str]:
         names = {"OCE", "RCE", "CE", "MISHAP", "ACCIDENT", "CYCLEEND", "TURN_S", "OK_S"}
         for f in self.factors:

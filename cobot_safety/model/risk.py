@@ -113,10 +113,16 @@ class Rewards:
 
 @dataclass(frozen=True)
 class Channel:
+    """Where a monitored variable is read and, if controlled, commanded.  ``select`` names
+    message constants that pick this variable out of a message type that carries several
+    (the cell and the workbench notification are both OperatorNotifications)."""
+
     channel: str
     message: str
     command_channel: str | None
     command_message: str | None
+    select: tuple[tuple[str, str], ...]
+    origin: Origin
 
 
 @dataclass(frozen=True)
@@ -328,11 +334,13 @@ def load_risk(path: Path) -> RiskModel:
     itf = doc["interface"].only("monitored", "controlled", "sensor_predicates", "channels")
     channels: dict[str, Channel] = {}
     for var, item in itf.get("channels", {}).items():
-        item.only("channel", "message", "command_channel", "command_message")
+        item.only("channel", "message", "command_channel", "command_message", "select")
+        select = tuple((k, v.name()) for k, v in item["select"].items()) if item.has("select") else ()
         channels[var] = Channel(
             item["channel"].name(), item["message"].name(),
             item["command_channel"].name() if item.has("command_channel") else None,
             item["command_message"].name() if item.has("command_message") else None,
+            select, origin_of(item),
         )
     sensor_predicates = {name: parse_code(value, "a sensor predicate") for name, value in itf["sensor_predicates"].items()}
     for name, code in sensor_predicates.items():

@@ -16,6 +16,7 @@ from typing import Any, Sequence
 
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.model.source import ModelError
+from cobot_safety.paths import ConfigNotFound, config_file
 from cobot_safety.synthesis.design_space import (
     UsageError,
     all_configurations,
@@ -28,7 +29,7 @@ from cobot_safety.synthesis.generator import Configuration
 from cobot_safety.synthesis.policy import PolicyConflict
 from cobot_safety.synthesis.storm import StormError
 
-DEFAULT_MODEL = Path(__file__).resolve().parents[2] / "config" / "workcell" / "risk-model.yaml"
+DEFAULT_MODEL = ("workcell", "risk-model.yaml")
 
 
 def _progress(message: str) -> None:
@@ -36,7 +37,7 @@ def _progress(message: str) -> None:
 
 
 def _cell(args: argparse.Namespace) -> Cell:
-    path = Path(args.model) if args.model else DEFAULT_MODEL
+    path = Path(args.model) if args.model else config_file(*DEFAULT_MODEL)
     if not path.exists():
         raise UsageError(f"--model: expected a risk model file, found no file at {path}")
     cell = load_cell(path)
@@ -243,7 +244,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (ModelError, UsageError) as exc:
+    except (ModelError, UsageError, ConfigNotFound) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except ValueError as exc:

@@ -23,8 +23,7 @@ import numpy as np
 
 from cobot_safety import __version__ as tool_version
 from cobot_safety.controller.table import Decision, PolicyTable
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, TOKEN_VARIABLE, TURN_VARIABLE, Cell
-from cobot_safety.model.risk import PHASES
+from cobot_safety.model.cell import TOKEN_VARIABLE, TURN_VARIABLE, Cell
 from cobot_safety.synthesis.design_space import describe
 from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator
 from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
@@ -51,15 +50,7 @@ class Extraction:
 
 def encodings(cell: Cell) -> dict[str, list[str]]:
     """Value names of every variable the controller sees."""
-    result: dict[str, list[str]] = {SAFETY_MODE_VARIABLE: list(cell.risk.safety_modes)}
-    for actor in cell.process.actors.values():
-        result[actor.activity_variable] = list(cell.risk.activity_names)
-    for var in cell.process.variables.values():
-        if var.enum:
-            result[var.name] = list(cell.process.enums[var.enum])
-    for f in cell.factors:
-        result[f.phase] = list(PHASES)
-    return result
+    return {name: list(values) for name, values in cell.variable_values().items()}
 
 
 def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | int], objective: str = "mishap",

@@ -195,6 +195,9 @@ interface:
   sensor_predicates:
     hST_HOinSGA: "rngDet!=far"
     hST_HOatShTbl: "lgtBar=1"
+  # Where each variable is read (channel, message) and commanded; "select" names the
+  # message constants that pick the variable out of a shared message type.  Topics
+  # and ROS types of the channels are in config/interface.yaml.
   channels:
     rngDet: {channel: distanceStatus, message: DistanceMeasurement}
     lgtBar: {channel: lightTriggerStatusChannel, message: LightGateTrigger}
@@ -202,5 +205,5 @@ interface:
     ract: {channel: robotStatusChannel, message: ActivityStatus, command_channel: robotModeRequestChannel, command_message: RobotModeRequest}
     rloc: {channel: robotLocationChannel, message: RegionEvent}
     safmod: {channel: safetyModeStatusChannel, message: SafetyModeRequest, command_channel: safetyModeRequestChannel, command_message: SafetyModeRequest}
-    notif: {channel: operatorFeedbackChannel, message: OperatorNotification, command_channel: operatorInteractionChannel, command_message: OperatorNotification}
-    notif_leaveWrkb: {channel: operatorWorkbenchFeedbackChannel, message: OperatorNotification, command_channel: operatorWorkbenchInteractionChannel, command_message: OperatorNotification}
+    notif: {channel: operatorFeedbackChannel, message: OperatorNotification, select: {channel: CELL}, command_channel: operatorInteractionChannel, command_message: OperatorNotification}
+    notif_leaveWrkb: {channel: operatorWorkbenchFeedbackChannel, message: OperatorNotification, select: {channel: WORKBENCH}, command_channel: operatorWorkbenchInteractionChannel, command_message: OperatorNotification}

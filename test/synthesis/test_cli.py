@@ -73,12 +73,15 @@ def test_pareto_then_policy(tmp_path: Path) -> None:
     done = run("pareto", "--const", "T=20", "--population", "6", "--generations", "2", "--seed", "7", "--out", str(out))
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
-    assert summary["front"] > 0 and summary["infeasible"] == 8  # hand-guided HC with pflim/ssmon deadlocks
+    # Table 3's well-formedness rules out 28 of 36: hand-guided HC deadlocks, HS=stopped makes HC
+    # impossible, HRW=HRWmit3 makes HS inevitable.
+    assert summary["front"] > 0 and summary["infeasible"] == 28
     for name in ("pareto.csv", "pareto.json", "pareto.png", "chosen.json"):
         assert (out / name).stat().st_size > 0
     front = json.loads((out / "pareto.json").read_text())
     assert front["search"]["seed"] == 7 and front["chosen"] in front["front"]
-    assert all("HCHguidAud" not in c["label"] or "stopped" in c["label"] for c in front["front"])
+    assert all("HCHguidAud" not in c["label"] and "HRW=HRWmit2" in c["label"] and "stopped" not in c["label"]
+               for c in front["front"])
     table = tmp_path / "policy.json"
     done = run("policy", "--chosen", str(out / "chosen.json"), "--out", str(table))
     assert done.returncode == 0, done.stderr
