@@ -45,6 +45,9 @@ class LaunchOptions:
     sigint_timeout_s: float = 5.0
     sigterm_timeout_s: float = 3.0
     poll_interval_s: float = 0.05
+    # The node whose clean exit ends the run (the lockstep clock); the others may then
+    # exit on their own too.  None: any exit ends the run as a failure.
+    lead: str | None = None
 
     def __post_init__(self) -> None:
         for name in (
@@ -139,12 +142,18 @@ class _Log:
             self._sink.flush()
 
 
-def _first_failure(children: list[ChildProcess]) -> tuple[ChildProcess, int] | None:
-    """A child that ended although nobody asked it to stop."""
+def _first_failure(children: list[ChildProcess], tolerated: set[str] | frozenset[str] = frozenset(),
+                   lead: str | None = None) -> tuple[ChildProcess, int] | None:
+    """A child that ended although nobody asked it to stop.  With a lead, a clean exit
+    of another child is not a failure (it finished its part); a tolerated child (one a
+    fault injection killed) may end in any way."""
     for child in children:
         code = child.poll()
-        if code is not None:
-            return child, code
+        if code is None or child.name in tolerated:
+            continue
+        if lead is not None and code == 0 and child.name != lead:
+            continue
+        return child, code
     return None
 
 
@@ -250,6 +259,8 @@ def run_launch(
     output: TextIO | None = None,
     log_sink: TextIO | None = None,
     on_discovered: Callable[[float], None] | None = None,
+    on_poll: Callable[[list[ChildProcess]], None] | None = None,
+    tolerated: set[str] | None = None,
 ) -> LaunchResult:
     """Start every spec on domain_id, wait for the ROS graph to show them,
     supervise them for options.duration_s (or until a signal), stop them.
@@ -276,7 +287,8 @@ def run_launch(
             probe = probe_factory(domain_id)
             try:
                 result = _supervise(
-                    children, probe, options, stop, log, domain_id, started, on_discovered
+                    children, probe, options, stop, log, domain_id, started, on_discovered,
+                    on_poll, tolerated if tolerated is not None else set(),
                 )
             finally:
                 probe.close()
@@ -284,7 +296,7 @@ def run_launch(
             _shutdown(children, options, stop, log)
             raise
         result.outcomes = _shutdown(children, options, stop, log)
-    _judge_shutdown(result)
+    _judge_shutdown(result, tolerated or set())
     for outcome in result.outcomes:
         log(f"{outcome.name} (pid {outcome.pid}): {outcome.how}, stopped by {outcome.stopped_by}")
     log(("ok: " if result.ok else "FAILED: ") + result.reason)
@@ -300,7 +312,10 @@ def _supervise(
     domain_id: int,
     started: float,
     on_discovered: Callable[[float], None] | None,
+    on_poll: Callable[[list[ChildProcess]], None] | None = None,
+    tolerated: set[str] | None = None,
 ) -> LaunchResult:
+    tolerated = tolerated if tolerated is not None else set()
     state, seconds, detail, blamed = _wait_for_discovery(children, probe, options, stop, started)
     if state == "signal":
         return _signalled(stop, domain_id, None)
@@ -315,8 +330,13 @@ def _supervise(
     if on_discovered is not None:
         on_discovered(seconds)
     deadline = None if options.duration_s is None else time.monotonic() + options.duration_s
+    lead = next((c for c in children if c.name == options.lead), None)
     while True:
-        failure = _first_failure(children)
+        if on_poll is not None:
+            on_poll(children)
+        if lead is not None and lead.poll() == 0:
+            return LaunchResult(EXIT_OK, f"{lead.name} ended the run", domain_id, seconds)
+        failure = _first_failure(children, tolerated, options.lead)
         if failure is not None:
             return LaunchResult(
                 EXIT_NODE_FAILED,
@@ -342,7 +362,7 @@ def _signalled(stop: _Stop, domain_id: int, seconds: float | None) -> LaunchResu
     )
 
 
-def _judge_shutdown(result: LaunchResult) -> None:
+def _judge_shutdown(result: LaunchResult, tolerated: set[str] | frozenset[str] = frozenset()) -> None:
     """A node that needed SIGKILL, or failed while stopping, fails a launch
     that was otherwise fine."""
     if result.exit_code != EXIT_OK:
@@ -350,7 +370,7 @@ def _judge_shutdown(result: LaunchResult) -> None:
     bad = [
         o
         for o in result.outcomes
-        if o.stopped_by == "SIGKILL"
+        if o.name not in tolerated and o.stopped_by == "SIGKILL"
         or (o.stopped_by != "itself" and o.returncode not in _CLEAN_STOP_CODES)
     ]
     if bad:

@@ -445,22 +445,11 @@ class Generator:
                 guard = _conj("OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
                 ctl(f"si_{o.name}fun", guard, _assign((v, c.text) for v, c in o.safety_function))
 
-        w.comment("resumption, step 2: switch to the most permissive safety mode the risk state allows (Eq. 2)")
-        for f in f_all:
-            for rs in self._risk_states(f):
-                present = [g for g, grp in rs if grp != ("inact",)]
-                rs_guard = [_phase_in(g, grp) for g, grp in rs]
-                for o in f.resumptions:
-                    for mode in self.risk.safety_modes:
-                        own = o.target.safety_mode or mode
-                        new = resumption_target(grad_m, own, self._constraints(present, "safety_mode"))
-                        upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "res")]
-                        guard = _conj(
-                            "OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!CE_{f.name}", f"!{f.causal_factor}",
-                            *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
-                        )
-                        ctl(f"si_{o.name}safmod", guard, _assign(upd))
-
+        # Step 3 is written before step 2: the guards of the two exclude each other for one
+        # factor, so the order means nothing to the model, but it is the order in which a
+        # deployed policy table breaks ties between equally safe actions.  This way the
+        # controller finishes one factor's resumption before it starts another's, and the
+        # second factor resumes to the mode that the first, now inactive, no longer limits.
         w.comment("resumption, step 3: resume the activities (Eq. 2) and hand the turn on")
         for f in f_all:
             if not any(o.event for o in f.resumptions):
@@ -489,6 +478,22 @@ class Generator:
                             *rs_guard, self._tuple_guard(t),
                         )
                         ctl(f"s_{f.name}{o.event}", guard, _assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
+
+        w.comment("resumption, step 2: switch to the most permissive safety mode the risk state allows (Eq. 2)")
+        for f in f_all:
+            for rs in self._risk_states(f):
+                present = [g for g, grp in rs if grp != ("inact",)]
+                rs_guard = [_phase_in(g, grp) for g, grp in rs]
+                for o in f.resumptions:
+                    for mode in self.risk.safety_modes:
+                        own = o.target.safety_mode or mode
+                        new = resumption_target(grad_m, own, self._constraints(present, "safety_mode"))
+                        upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "res")]
+                        guard = _conj(
+                            "OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!CE_{f.name}", f"!{f.causal_factor}",
+                            *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
+                        )
+                        ctl(f"si_{o.name}safmod", guard, _assign(upd))
 
         w.comment("end of the cycle: switch the controllable actors off (also after a mishap)")
         off = self.risk.shutdown_activity

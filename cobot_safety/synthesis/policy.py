@@ -126,7 +126,7 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
     table.meta = {
         "tool": f"cobot_safety {tool_version}",
         "model": {"name": cell.risk.name, "sha256": model.sha256, "setting": "mdp", "states": built.nr_states,
-                  "risk_model": cell.risk.file, "process_model": cell.process.file},
+                  "risk_model": _file_record(cell.risk.file), "process_model": _file_record(cell.process.file)},
         "configuration": describe(cell, config),
         "constants": dict(constants),
         "scheduler": {"objective": objective, "property": formula, "meaning": meaning,
@@ -134,6 +134,14 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
         "verified": dict(figures or {}),
     }
     return Extraction(table, model, built, origin, chosen)
+
+
+def _file_record(path: str) -> dict[str, str]:
+    """A model file by name and content hash: where it lay on the machine that made the table is no one's business."""
+    import hashlib
+    from pathlib import Path
+
+    return {"file": Path(path).name, "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest()}
 
 
 def _action_order(model: GeneratedModel) -> dict[str, int]:

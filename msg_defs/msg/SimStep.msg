@@ -17,5 +17,7 @@ uint8 phase
 string[] topics
 uint64[] counts
 
-# MATCH only: the member publishers a subscription must see matched, per topic.
+# MATCH only: the member publishers a subscription must see matched, and the
+# type of each topic (for a member that records everything).
 uint64[] publishers
+string[] types

@@ -1,0 +1,45 @@
+"""rosbag2 files with rosbags: the type store that knows the cell's messages, and bag metadata keys.
+
+The standard messages come from rosbags' Jazzy store; cobot_msgs are read
+from the .msg files that the build installed (share/cobot_msgs/msg), so a
+bag written here carries the same definitions and type hashes as rosidl's.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+# Custom data the snooper writes into the bag's metadata (one home for the keys).
+META_SEED = "cobot_safety.seed"
+META_SCENARIO = "cobot_safety.scenario"
+META_WAITS = "cobot_safety.waits"
+META_CONTROLLER = "cobot_safety.controller"
+META_CONTROLLER_SHA256 = "cobot_safety.controller_sha256"
+META_STEP = "cobot_safety.step"
+META_COMMAND = "cobot_safety.command"
+
+
+def msg_folders() -> list[Path]:
+    """Where installed cobot_msgs .msg files are: every prefix of AMENT_PREFIX_PATH, and this one."""
+    prefixes = [p for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p] + [sys.prefix]
+    return [Path(p) / "share" / "cobot_msgs" / "msg" for p in dict.fromkeys(prefixes)]
+
+
+@lru_cache(maxsize=1)
+def typestore() -> Any:
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    store = get_typestore(Stores.ROS2_JAZZY)
+    folder = next((f for f in msg_folders() if f.is_dir()), None)
+    if folder is None:
+        raise FileNotFoundError("expected the cobot_msgs .msg files in one of "
+                                + ", ".join(map(str, msg_folders())) + "; found none (run make setup)")
+    types: dict[str, Any] = {}
+    for path in sorted(folder.glob("*.msg")):
+        types.update(get_types_from_msg(path.read_text(), f"cobot_msgs/msg/{path.stem}"))
+    store.register(types)
+    return store

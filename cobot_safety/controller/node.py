@@ -1,0 +1,146 @@
+"""safety_controller: the rclpy adapter around the policy table (Algorithm 2).
+
+It reads the monitored channels of the risk model's interface and nothing
+else (never the ground truth), turns them into the controller's observation
+with the bindings, lets cobot_safety.controller.adapter decide, and publishes
+the decisions on the command channels and its risk state (every step: the
+devices' watchdogs listen to it).
+
+``--controller FILE`` loads a policy table (default: the one shipped in
+config/controllers/default.json); ``none`` runs without a controller;
+``always-stop`` is the baseline that stops on any sensor trip.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import importlib
+import time
+from pathlib import Path
+from typing import Any
+
+from cobot_msgs.msg import OperatorNotification, RiskState
+
+from cobot_safety.controller.adapter import ALWAYS_STOP, NONE, SafetyAdapter
+from cobot_safety.controller.table import PolicyTable
+from cobot_safety.interface.bindings import bind, check_table_encodings
+from cobot_safety.interface.convert import (
+    commands_to_messages,
+    model_initial,
+    observation_changes,
+    risk_state_fields,
+)
+from cobot_safety.interface.topics import Device
+from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.spin import node_process
+from cobot_twin.nodes.common import Setup, add_common, fill
+
+DEFAULT_TABLE = ("controllers", "default.json")
+
+
+def message_class(type_name: str) -> Any:
+    """The rclpy class of 'pkg/msg/Name'."""
+    package, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{package}.msg"), name)
+
+
+def load_policy(spec: str | None, setup: Setup) -> tuple[PolicyTable | str, str, str | None]:
+    """(policy, description, sha256 of the table file)."""
+    if spec in (NONE, ALWAYS_STOP):
+        return spec, spec, None
+    path = Path(spec) if spec else setup.folder.joinpath(*DEFAULT_TABLE)
+    table = PolicyTable.load(path)
+    return table, str(path), hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+class SafetyControllerNode(LockstepNode):
+    phase = Phase.CONTROL
+
+    def __init__(self, args: argparse.Namespace, name: str = "safety_controller") -> None:
+        super().__init__(name)
+        self.setup = setup = Setup.of(args)
+        self.cell = setup.cell
+        self.bindings = bind(self.cell)
+        policy, self.description, self.sha256 = load_policy(args.controller, setup)
+        if isinstance(policy, PolicyTable):
+            check_table_encodings(self.bindings, policy.encodings, self.description)
+        self.adapter = SafetyAdapter(self.cell, policy, setup.twin.sensor_timeout, setup.twin.settle_time)
+        monitored = self.cell.risk.interface.monitored
+        self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
+        for var in monitored:
+            channel = self.bindings[var].status.channel
+            if channel not in self.status_topics:
+                topic = setup.topics[channel]
+                self.status_topics[channel] = self.subscription(message_class(topic.type), topic.name)
+        self.t_reset = self.subscription(OperatorNotification, setup.topic(Device.RESET))
+        self.commands: dict[str, Any] = {}
+        for var in self.cell.risk.interface.controlled:
+            command = self.bindings[var].command
+            assert command is not None
+            if command.channel not in self.commands:
+                topic = setup.topics[command.channel]
+                self.commands[command.channel] = (self.publisher(message_class(topic.type), topic.name),
+                                                  message_class(topic.type))
+        self.risk = self.publisher(RiskState, setup.topic(Device.RISK_STATE))
+        self.sensor_channels = {self.bindings[s].status.channel: s for s in self.adapter.sensors}
+        self.started = False
+        self.log: list[str] = []
+        self.decision_wall_s: list[float] = []
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        began = time.perf_counter()
+        changes: list[tuple[str, int]] = []
+        heard: list[str] = []
+        for channel, topic in self.status_topics.items():
+            messages = inbox.all(topic)
+            if messages and channel in self.sensor_channels:
+                heard.append(self.sensor_channels[channel])
+            for msg in messages:
+                changes.extend(observation_changes(self.bindings, channel, msg).items())
+        if not self.started:
+            view = {**model_initial(self.cell), **dict(changes)}
+            self.adapter.initialise(view)
+            self.started = True
+        reset = bool(inbox.all(self.t_reset))
+        decision = self.adapter.step(step.stamp_s, changes, heard, reset)
+        stamp = self.stamp()
+        reason = ",".join(decision.actions) or ("; ".join(decision.events) if decision.events else "")
+        for out in commands_to_messages(self.bindings, decision.commands, self.get_name(), reason[:200]):
+            publisher, cls = self.commands[out.channel]
+            publisher.publish(fill(cls(), stamp, **out.fields))
+        # every phase the turn went through (a trace shows detection as well as mitigation), the last
+        # one also being the heartbeat that the devices' watchdogs wait for
+        for phases in [*decision.trail[:-1], self.adapter.phases]:
+            fields = risk_state_fields(self.cell, phases, self.adapter.safety_mode)
+            self.risk.publish(fill(RiskState(), stamp, **fields))
+        if decision.commands:
+            self.decision_wall_s.append(time.perf_counter() - began)
+        for line in decision.events + ([f"{', '.join(decision.actions)}"] if decision.actions else []):
+            self.log.append(f"{step.stamp_s:.2f} s: {line}")
+            if decision.events:
+                self.get_logger().info(line)
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "controller": self.description, "sha256": self.sha256,
+                "unknown_observations": self.adapter.unknowns, "failsafe": self.adapter.failsafe, "log": self.log,
+                "decision_wall_s": self.decision_wall_s}
+
+
+NODE = SafetyControllerNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--controller", default=None,
+                        help="a policy table file, 'none' or 'always-stop' (default: config/controllers/default.json)")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), SafetyControllerNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,61 @@
+"""range_classifier: turns any LaserScan into a DistanceMeasurement (far, near, close).
+
+It reads nothing but the scans, so a real safety scanner's driver can replace
+the laser twin without a change here.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from cobot_msgs.msg import DistanceMeasurement
+from sensor_msgs.msg import LaserScan
+
+from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.perception import RangeClassifier
+from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.spin import node_process
+from cobot_twin.nodes.common import Setup, add_common, fill
+
+
+class RangeClassifierNode(LockstepNode):
+    phase = Phase.PERCEPTION
+
+    def __init__(self, args: argparse.Namespace, name: str = "range_classifier") -> None:
+        super().__init__(name)
+        self.setup = setup = Setup.of(args)
+        twin = setup.twin
+        self.core = RangeClassifier(twin.near, twin.close, twin.reference_scans, twin.reference_tolerance)
+        self.out = self.publisher(DistanceMeasurement, setup.topic(Channel.DISTANCE))
+        self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN))
+        self.sensor_id = args.sensor_id
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        for scan in inbox.all(self.t_scan):
+            m = self.core.classify(scan.ranges, scan.angle_min, scan.angle_increment)
+            if m is None:
+                continue
+            msg = fill(DistanceMeasurement(), scan.header.stamp, sensor_id=self.sensor_id, distance=m.distance,
+                       bearing=m.bearing, classification=int(m.classification), near_threshold=self.core.near,
+                       close_threshold=self.core.close)
+            msg.header.frame_id = scan.header.frame_id
+            self.out.publish(msg)
+
+
+NODE = RangeClassifierNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--sensor-id", default="laser_scanner")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), RangeClassifierNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,94 @@
+"""Every node of the graph in this one process, on one executor (run_graph --compose).
+
+The same node classes and the same lockstep protocol as the separate
+processes, over the same DDS, so the run takes the same steps and records
+the same bag; only the process boundaries are gone, which makes a campaign
+several times faster.  A ``kill`` fault destroys the node at its time.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from cobot_safety.launch.child_env import ros_isolation
+from cobot_safety.run.faults import Fault
+from cobot_safety.run.graph import CLOCK, Node
+from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
+
+
+@dataclass
+class ComposedResult:
+    ok: bool
+    reason: str
+    killed: list[str] = field(default_factory=list)
+    discovery_s: float = 0.0
+
+
+def _make(node: Node) -> tuple[Any, Any]:
+    module = importlib.import_module(node.module)
+    parser = module.build_parser()
+    parser.add_argument("--summary", default=None)
+    args = parser.parse_args(list(node.args))
+    return module.NODE(args, name=node.name), args
+
+
+def run_composed(nodes: list[Node], domain_id: int, remaps: list[str], stop: StopFlag, faults: list[Fault]) -> ComposedResult:
+    import rclpy
+    from rclpy.experimental.events_executor import EventsExecutor
+    from rclpy.signals import SignalHandlerOptions
+
+    for key, value in ros_isolation(domain_id, os.environ).items():
+        os.environ[key] = value
+    ros_args = ["--ros-args", *[x for r in remaps for x in ("-r", r)]] if remaps else []
+    rclpy.init(args=["compose", *ros_args], domain_id=domain_id, signal_handler_options=SignalHandlerOptions.NO)
+    made: dict[str, tuple[Any, Any]] = {}
+    started = time.monotonic()
+    result = ComposedResult(False, "not started")
+    try:
+        for node in nodes:
+            made[node.name] = _make(node)
+        clock = made[CLOCK][0]
+        members = [n for name, (n, _) in made.items() if name != CLOCK]
+        for n in members:
+            n.declare()
+        executor = EventsExecutor()
+        for n, _ in made.values():
+            executor.add_node(n)
+        kills = sorted((f for f in faults if f.kind == "kill"), key=lambda f: f.at)
+        alive = dict(made)
+        while not stop.is_set() and clock.finished is None:
+            executor.spin_once(timeout_sec=SLICE_S)
+            for name, (n, _) in list(alive.items()):
+                if name != CLOCK:
+                    n.poll()
+            clock.poll()
+            while kills and clock.core.sim_time_s >= kills[0].at and clock.core.state == "run":
+                fault = kills.pop(0)
+                if fault.node in alive:
+                    n, args = alive.pop(fault.node)
+                    executor.remove_node(n)
+                    _finish(n, args)
+                    result.killed.append(fault.node)
+        flush([n._ack for n, _ in alive.values() if hasattr(n, "_ack")])
+        if clock.finished is None:
+            result = ComposedResult(False, "stopped by a signal", result.killed)
+        else:
+            result = ComposedResult(clock.finished.ok, clock.finished.reason, result.killed)
+        for n, args in alive.values():
+            executor.remove_node(n)
+            _finish(n, args)
+        executor.shutdown() if hasattr(executor, "shutdown") else None
+    finally:
+        rclpy.try_shutdown()
+    result.discovery_s = 0.0 if not made else time.monotonic() - started
+    return result
+
+
+def _finish(node: Any, args: Any) -> None:
+    if getattr(args, "summary", None):
+        write_summary(__import__("pathlib").Path(args.summary), node.summary())
+    node.destroy_node()

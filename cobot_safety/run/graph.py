@@ -1,0 +1,101 @@
+"""The node graph of a run, as data: which nodes, which modules, which arguments.
+
+One home for the node names: the graph below is what run_graph launches (as
+processes) or composes (in one process), what the clock waits for, and what
+--without may leave out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+CLOCK = "clock"
+SAFETY_CONTROLLER = "safety_controller"
+SNOOPER = "snooper"
+
+# name -> module; the operators come from the scenario (one node per person).
+NODES: dict[str, str] = {
+    "robot": "cobot_twin.nodes.robot_node",
+    "welder": "cobot_twin.nodes.welder_node",
+    "laser_scanner": "cobot_twin.nodes.laser_scanner",
+    "light_barrier": "cobot_twin.nodes.light_barrier",
+    "range_classifier": "cobot_safety.perception_node",
+    SAFETY_CONTROLLER: "cobot_safety.controller.node",
+    "process_controller": "cobot_twin.nodes.process_node",
+    SNOOPER: "cobot_safety.snooper",
+}
+OPERATOR_MODULE = "cobot_twin.nodes.operator_node"
+CLOCK_MODULE = "cobot_safety.sim.clock_node"
+
+
+@dataclass(frozen=True)
+class Node:
+    name: str
+    module: str
+    args: tuple[str, ...]
+
+
+@dataclass
+class GraphOptions:
+    scenario: str
+    operators: list[str]
+    seed: int
+    rate: float
+    step: float
+    sim_limit: float
+    linger: float
+    controller: str | None  # policy table path, "none", "always-stop"
+    constants: dict[str, float]  # design parameters for the people's obedience
+    bag: Path
+    storage: str
+    waits: list[float] | None = None
+    snapshots: Path | None = None
+    without: list[str] = field(default_factory=list)
+    silence: dict[str, float] = field(default_factory=dict)  # sensor node -> sim time it falls silent
+    meta: dict[str, str] = field(default_factory=dict)
+    config: Path | None = None
+    process_status: str = "process/status"  # the process controller's status topic: it ends the run
+
+
+def operator_node_name(person: str) -> str:
+    return person
+
+
+def all_names(operators: list[str]) -> list[str]:
+    return [operator_node_name(p) for p in operators] + list(NODES)
+
+
+def build(opts: GraphOptions, summaries: Path) -> list[Node]:
+    """The nodes to run, the clock first; each writes its summary into ``summaries``."""
+    unknown = sorted(set(opts.without) - set(all_names(opts.operators)))
+    if unknown:
+        raise ValueError(f"--without: expected nodes of the graph ({', '.join(all_names(opts.operators))}), "
+                         f"found {', '.join(unknown)}")
+    common = ["--seed", str(opts.seed)] + (["--config", str(opts.config)] if opts.config else [])
+    nodes: list[Node] = []
+    for person in opts.operators:
+        args = [*common, "--scenario", opts.scenario, "--operator-id", person]
+        if opts.waits is not None:
+            args += ["--waits", ",".join(f"{w:g}" for w in opts.waits)]
+        if opts.constants:
+            args += ["--const", ",".join(f"{k}={v!r}" for k, v in sorted(opts.constants.items()))]
+        nodes.append(Node(operator_node_name(person), OPERATOR_MODULE, tuple(args)))
+    for name, module in NODES.items():
+        args = list(common)
+        if name == SAFETY_CONTROLLER and opts.controller is not None:
+            args += ["--controller", opts.controller]
+        if name in opts.silence:
+            args += ["--silence-at", f"{opts.silence[name]:g}"]
+        if name == SNOOPER:
+            args = ["--bag", str(opts.bag), "--storage", opts.storage] + (["--config", str(opts.config)] if opts.config else [])
+            args += [x for k, v in sorted(opts.meta.items()) for x in ("--meta", f"{k}={v}")]
+            if opts.snapshots is not None:
+                args += ["--snapshots", str(opts.snapshots)]
+        nodes.append(Node(name, module, tuple(args)))
+    nodes = [n for n in nodes if n.name not in opts.without]
+    members = [n.name for n in nodes]
+    clock = Node(CLOCK, CLOCK_MODULE, ("--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",
+                                       "--sim-limit", f"{opts.sim_limit:g}", "--linger", f"{opts.linger:g}", "--until-cycle",
+                                       "--process-status", opts.process_status))
+    return [Node(n.name, n.module, (*n.args, "--summary", str(summaries / f"{n.name}.json"))) for n in [clock, *nodes]]

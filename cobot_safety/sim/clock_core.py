@@ -1,0 +1,224 @@
+"""The lockstep clock as a pure state machine: acknowledgements in, clock messages out.
+
+States: collect the members' declarations, wait until their endpoints are
+matched, run the steps phase by phase, stop.  The node around it only moves
+messages and tells it the wall time; so every rule (pacing, the end of the
+run, members that disappear) is tested without ROS.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+from cobot_safety.sim.protocol import Counts, Declaration, Phase, Plan
+
+
+@dataclass(frozen=True)
+class ClockSettings:
+    members: tuple[str, ...]  # every member that must declare itself
+    step_s: float = 0.1
+    rate: float = 0.0  # simulated seconds per wall second; 0: as fast as possible
+    sim_limit_s: float = 120.0
+    linger_s: float = 0.0  # simulated time to run on after a stop was requested
+    declare_timeout_s: float = 30.0
+    match_timeout_s: float = 30.0
+    stop_timeout_s: float = 20.0
+
+    def __post_init__(self) -> None:
+        if not self.step_s > 0:
+            raise ValueError(f"expected a step > 0 s, found {self.step_s}")
+        if not self.rate >= 0:
+            raise ValueError(f"expected a rate >= 0 (0: as fast as possible), found {self.rate}")
+        if not self.sim_limit_s > 0:
+            raise ValueError(f"expected a sim-time limit > 0 s, found {self.sim_limit_s}")
+        if not self.members:
+            raise ValueError("expected at least one member, found none")
+
+
+@dataclass(frozen=True)
+class SendMatch:
+    plan: Plan
+
+
+@dataclass(frozen=True)
+class SendStep:
+    step: int
+    phase: Phase
+    stamp_s: float
+    totals: dict[str, int]
+    first_phase: bool  # the clock publishes /clock with the first phase of a step
+
+
+@dataclass(frozen=True)
+class SendStop:
+    totals: dict[str, int]
+
+
+@dataclass(frozen=True)
+class Finished:
+    ok: bool
+    reason: str
+
+
+Action = SendMatch | SendStep | SendStop | Finished
+
+
+@dataclass
+class ClockCore:
+    settings: ClockSettings
+    state: str = "collect"
+    declarations: dict[str, Declaration] = field(default_factory=dict)
+    counts: Counts = field(default_factory=Counts)
+    dropped: dict[str, str] = field(default_factory=dict)  # member -> why
+    step: int = 0
+    phase_index: int = 0
+    waiting_for: set[str] = field(default_factory=set)
+    stop_reason: str | None = None
+    stop_at_step: int | None = None
+    started_wall: float | None = None
+    run_started_wall: float | None = None
+    state_since: float | None = None
+    plan: Plan | None = None
+    log: list[str] = field(default_factory=list)
+    # The clock's own inputs (the process status that ends the run) are complete for these totals.
+    inputs_complete: Callable[[Mapping[str, int]], bool] = lambda totals: True
+
+    # ------------------------------------------------------------ inputs
+    def declare(self, declaration: Declaration) -> None:
+        if declaration.member in self.settings.members and self.state == "collect":
+            self.declarations[declaration.member] = declaration
+
+    def matched(self, member: str) -> None:
+        if self.state == "match":
+            self.waiting_for.discard(member)
+
+    def done(self, member: str, step: int, phase: int, counts: dict[str, int]) -> None:
+        self.counts.report(member, counts)
+        if self.state == "run" and step == self.step and self.plan is not None and phase == self.current_phase:
+            self.waiting_for.discard(member)
+
+    def stopped(self, member: str, counts: dict[str, int]) -> None:
+        self.counts.report(member, counts)
+        if self.state == "stop":
+            self.waiting_for.discard(member)
+
+    def request_stop(self, reason: str) -> None:
+        """End the run after the current step, plus the linger time."""
+        if self.stop_reason is None:
+            self.stop_reason = reason
+            self.stop_at_step = self.step + round(self.settings.linger_s / self.settings.step_s)
+
+    def drop(self, member: str, reason: str) -> None:
+        """A member is gone (its process died or it stopped answering): run on without it."""
+        if member in self.dropped or member not in self.settings.members:
+            return
+        self.dropped[member] = reason
+        self.waiting_for.discard(member)
+        self.log.append(f"step {self.step}: {member} left the run: {reason}")
+
+    # ------------------------------------------------------------ queries
+    @property
+    def current_phase(self) -> Phase:
+        assert self.plan is not None
+        return self.plan.phases[self.phase_index]
+
+    @property
+    def sim_time_s(self) -> float:
+        return self.step * self.settings.step_s
+
+    def live_members(self, phase: Phase | None = None) -> set[str]:
+        assert self.plan is not None
+        names = self.plan.members_of(phase) if phase is not None else list(self.plan.declarations)
+        return {m for m in names if m not in self.dropped}
+
+    # ------------------------------------------------------------ the machine
+    def poll(self, now: float) -> list[Action]:
+        """Advance as far as the acknowledgements allow."""
+        if self.started_wall is None:
+            self.started_wall = self.state_since = now
+        out: list[Action] = []
+        while True:
+            action = self._advance(now)
+            if action is None:
+                return out
+            out.append(action)
+            if isinstance(action, Finished):
+                self.state = "done"
+                return out
+
+    def _enter(self, state: str, now: float) -> None:
+        self.state, self.state_since = state, now
+
+    def _advance(self, now: float) -> Action | None:
+        waited = now - (self.state_since or now)
+        if self.state == "collect":
+            missing = sorted(set(self.settings.members) - set(self.declarations) - set(self.dropped))
+            if missing:
+                if waited > self.settings.declare_timeout_s:
+                    return Finished(False, f"members did not declare themselves within {self.settings.declare_timeout_s:g} s: "
+                                           + ", ".join(missing))
+                return None
+            self.plan = Plan(dict(self.declarations))
+            conflicts = self.plan.conflicts()
+            if conflicts:
+                return Finished(False, "members disagree on topic types: " + "; ".join(conflicts))
+            self.waiting_for = self.live_members()
+            self._enter("match", now)
+            return SendMatch(self.plan)
+        if self.state == "match":
+            if self.waiting_for:
+                if waited > self.settings.match_timeout_s:
+                    return Finished(False, f"endpoints not matched within {self.settings.match_timeout_s:g} s: "
+                                           + ", ".join(sorted(self.waiting_for)))
+                return None
+            self._enter("run", now)
+            self.run_started_wall = now
+            return self._start_phase(0)
+        if self.state == "run":
+            if self.waiting_for:
+                return None
+            assert self.plan is not None
+            if self.phase_index + 1 < len(self.plan.phases):
+                return self._start_phase(self.phase_index + 1)
+            # the step is complete once the clock has seen what it listens to
+            if not self.inputs_complete(self.counts.totals()):
+                return None
+            if self.stop_at_step is not None and self.step >= self.stop_at_step:
+                return self._stop(now)
+            if (self.step + 1) * self.settings.step_s > self.settings.sim_limit_s + 1e-9:
+                self.stop_reason = self.stop_reason or f"sim-time limit of {self.settings.sim_limit_s:g} s"
+                return self._stop(now)
+            due = self.run_started_wall + (self.step + 1) * self.settings.step_s / self.settings.rate \
+                if self.settings.rate > 0 and self.run_started_wall is not None else None
+            if due is not None and now < due:
+                return None
+            self.step += 1
+            return self._start_phase(0)
+        if self.state == "stop":
+            if self.waiting_for and waited <= self.settings.stop_timeout_s:
+                return None
+            late = sorted(self.waiting_for)
+            reason = self.stop_reason or "stopped"
+            if late:
+                return Finished(True, f"{reason}; no final acknowledgement from {', '.join(late)}")
+            return Finished(True, reason)
+        return None
+
+    def _start_phase(self, index: int) -> SendStep:
+        assert self.plan is not None
+        self.phase_index = index
+        phase = self.plan.phases[index]
+        self.waiting_for = self.live_members(phase)
+        return SendStep(self.step, phase, self.sim_time_s, self.counts.totals(), index == 0)
+
+    def _stop(self, now: float) -> SendStop:
+        self.waiting_for = self.live_members()
+        self._enter("stop", now)
+        return SendStop(self.counts.totals())
+
+    def next_wakeup(self, now: float) -> float | None:
+        """Wall time at which poll() may have something new without any input (pacing)."""
+        if self.state != "run" or self.waiting_for or self.settings.rate <= 0 or self.run_started_wall is None:
+            return None
+        return self.run_started_wall + (self.step + 1) * self.settings.step_s / self.settings.rate

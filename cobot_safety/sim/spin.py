@@ -1,0 +1,112 @@
+"""Spinning lockstep nodes: one process per node, or all of them in one (composed).
+
+rclpy's EventsExecutor is used: on this 2-core machine it delivers about
+fifteen times more callbacks per second than the SingleThreadedExecutor.  Its
+``spin()`` does not return on a signal, so the loop below spins in short
+slices and checks a stop flag that our own signal handlers set.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+import threading
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+SLICE_S = 0.02
+
+
+class StopFlag:
+    """Set by SIGINT/SIGTERM (or by the caller); the spin loop ends when it is set."""
+
+    def __init__(self) -> None:
+        self.event = threading.Event()
+        self.signal: int | None = None
+
+    def install(self) -> None:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                signal.signal(sig, self._handle)
+
+    def _handle(self, signum: int, _frame: object) -> None:
+        self.signal = signum
+        self.event.set()
+
+    def is_set(self) -> bool:
+        return self.event.is_set()
+
+
+def spin(nodes: Sequence[Any], stop: StopFlag, context: Any = None, until: Callable[[], bool] | None = None,
+         pollers: Sequence[Callable[[], None]] = ()) -> None:
+    """Spin ``nodes`` until ``stop`` is set, every lockstep node has finished, or ``until()``."""
+    from rclpy.experimental.events_executor import EventsExecutor
+
+    executor = EventsExecutor(context=context) if context is not None else EventsExecutor()
+    for node in nodes:
+        executor.add_node(node)
+    members = [n for n in nodes if hasattr(n, "finished")]
+    try:
+        while not stop.is_set():
+            executor.spin_once(timeout_sec=SLICE_S)
+            for node in members:
+                node.poll()
+            for poller in pollers:
+                poller()
+            if until is not None and until():
+                break
+            if until is None and members and all(n.finished for n in members):
+                break
+    finally:
+        for node in nodes:
+            executor.remove_node(node)
+        executor.shutdown() if hasattr(executor, "shutdown") else None
+
+
+def flush(publishers: Sequence[Any], timeout_s: float = 2.0) -> None:
+    """Wait until reliable publishers' last messages are acknowledged (the process is about to end)."""
+    from rclpy.duration import Duration
+
+    for pub in publishers:
+        try:
+            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+        except Exception:  # noqa: BLE001 - best effort at shutdown; the peer may be gone
+            pass
+
+
+def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.Namespace], Any],
+                 argv: list[str] | None = None) -> int:
+    """The main of a node process: parse, init rclpy without its signal handlers, spin, summarise."""
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+    from rclpy.utilities import remove_ros_args
+
+    full = list(sys.argv if argv is None else [sys.argv[0], *argv])
+    parser.add_argument("--summary", type=Path, default=None, help="write a JSON summary of the node's run here")
+    args = parser.parse_args(remove_ros_args(full)[1:])
+    stop = StopFlag()
+    stop.install()
+    rclpy.init(args=full, signal_handler_options=SignalHandlerOptions.NO)
+    node = None
+    try:
+        node = make_node(args)
+        if hasattr(node, "declare"):
+            node.declare()
+        spin([node], stop)
+        flush(getattr(node, "flush_publishers", lambda: [])())
+    finally:
+        if node is not None:
+            if args.summary is not None:
+                write_summary(args.summary, node.summary())
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def write_summary(path: Path, data: dict[str, Any]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    tmp.replace(path)

@@ -1,0 +1,163 @@
+"""snooper: records every topic of the run into a rosbag2 (rosbags), losing nothing.
+
+It is the recording member of the lockstep run: it runs last in every step,
+once every message that members published has arrived, so the bag holds all
+of them, stamped with the sim time they were published at.  Topics of
+non-members (a real device on the same domain) are found in the ROS graph
+and recorded too.  The bag is written under a temporary name and renamed
+when it is complete; the summary compares, topic by topic, what publishers
+sent with what the bag holds.
+
+Storage: mcap (default) or sqlite3.  Metadata (custom data): the run's seed,
+scenario, waits, controller file and its SHA-256, step and command line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+from rosgraph_msgs.msg import Clock
+
+from cobot_safety.bags import typestore
+from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg
+from cobot_safety.sim.protocol import CLOCK_TOPIC, EVERYTHING, Phase
+from cobot_safety.sim.spin import node_process
+
+IGNORED_PREFIXES = ("/twin/", "/rosout", "/parameter_events")
+GRAPH_SCAN_S = 1.0
+
+
+class SnooperNode(LockstepNode):
+    phase = Phase.RECORD
+
+    def __init__(self, args: argparse.Namespace, name: str = "snooper") -> None:
+        super().__init__(name)
+        from rosbags.rosbag2 import StoragePlugin, Writer
+
+        self.final_path = Path(args.bag)
+        if self.final_path.exists():
+            raise FileExistsError(f"--bag: expected a path that does not exist yet, found {self.final_path}")
+        self.partial = self.final_path.with_name(self.final_path.name + ".partial")
+        shutil.rmtree(self.partial, ignore_errors=True)
+        plugin = StoragePlugin.MCAP if args.storage == "mcap" else StoragePlugin.SQLITE3
+        self.writer = Writer(self.partial, version=9, storage_plugin=plugin)
+        for item in args.meta or []:
+            key, _, value = item.partition("=")
+            self.writer.set_custom_data(key, value)
+        self.writer.open()
+        self.store = typestore()
+        self.connections: dict[str, Any] = {}
+        self.types: dict[str, str] = {}
+        self.recorded: dict[str, int] = {}
+        self.expected: dict[str, int] = {}
+        self.closed = False
+        self.subscription(Clock, CLOCK_TOPIC, raw=True)
+        self._connect(CLOCK_TOPIC, "rosgraph_msgs/msg/Clock")
+        self.last_scan = 0.0
+        self.snapshots = None
+        if args.snapshots is not None:
+            from cobot_safety.snapshots import Snapshots
+
+            self.snapshots = Snapshots(args.snapshots, args.config)
+
+    def declared_subscriptions(self) -> list[str]:
+        return [EVERYTHING]
+
+    def on_match(self, msg: Any) -> None:
+        for topic, kind in zip(msg.topics, msg.types, strict=True):
+            self._record(topic, kind)
+
+    def _record(self, topic: str, kind: str) -> None:
+        if topic in self.types or topic.startswith(IGNORED_PREFIXES):
+            return
+        module, _, name = kind.split("/")
+        cls = getattr(__import__(f"{module}.msg", fromlist=[name]), name)
+        self.subscription(cls, topic, raw=True)
+        self._connect(topic, kind)
+
+    def _connect(self, topic: str, kind: str) -> None:
+        self.types[topic] = kind
+        self.connections[topic] = self.writer.add_connection(topic, kind, typestore=self.store)
+        self.recorded.setdefault(topic, 0)
+
+    def poll(self) -> None:
+        super().poll()
+        now = time.monotonic()
+        if now - self.last_scan < GRAPH_SCAN_S or self.closed:
+            return
+        self.last_scan = now
+        for topic, kinds in self.get_topic_names_and_types():
+            if topic not in self.types and len(kinds) == 1 and kinds[0].count("/") == 2:
+                try:
+                    self._record(topic, kinds[0])
+                except (ImportError, AttributeError, KeyError):
+                    self.get_logger().warning(f"cannot record {topic}: unknown type {kinds[0]}")
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        self._write(inbox, round(step.stamp_s * 1e9))
+
+    def _write(self, inbox: Any, stamp_ns: int) -> None:
+        for topic, raw in inbox.everything():
+            if topic not in self.connections:
+                continue
+            ns = stamp_ns
+            if topic == CLOCK_TOPIC:
+                from rclpy.serialization import deserialize_message
+
+                ns = round(from_time_msg(deserialize_message(raw, Clock).clock) * 1e9)
+            self.writer.write(self.connections[topic], ns, raw)
+            self.recorded[topic] += 1
+            if self.snapshots is not None:
+                self.snapshots.see(topic, self.types[topic], raw, ns)
+
+    def on_stop(self, inbox: Any) -> None:
+        self._write(inbox, round((self._last_stamp or 0.0) * 1e9))
+        self.expected = {t: n for t, n in self._gate.expected.items()}
+        self.close()
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        self.writer.close()
+        self.partial.rename(self.final_path)
+
+    def lost(self) -> dict[str, int]:
+        return {t: n - self.recorded.get(t, 0) for t, n in self.expected.items() if self.recorded.get(t, 0) < n}
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "bag": str(self.final_path if self.closed else self.partial), "complete": self.closed,
+                "recorded": dict(sorted(self.recorded.items())), "published": dict(sorted(self.expected.items())),
+                "lost": self.lost(), "snapshots": self.snapshots.written if self.snapshots else []}
+
+    def destroy_node(self) -> None:
+        if not self.closed:
+            # the run ended without a STOP: keep what was recorded, under the partial name
+            self.closed = True
+            self.writer.close()
+        super().destroy_node()
+
+
+NODE = SnooperNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--bag", required=True, help="the bag folder to write (must not exist)")
+    parser.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
+    parser.add_argument("--meta", action="append", help="KEY=VALUE custom data for the bag's metadata")
+    parser.add_argument("--snapshots", type=Path, default=None, help="write a PNG of the cell at every change of risk phase")
+    parser.add_argument("--config", type=Path, default=None)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), SnooperNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

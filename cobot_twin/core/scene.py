@@ -1,0 +1,149 @@
+"""A pybullet world of the cell: static bodies, the robot, the people (DIRECT mode, headless).
+
+Each node that needs geometry (the robot's contact checks, the laser's ray
+casts, the light barrier's beams, the welder's spark zone, the snapshots)
+builds its own Scene from config/cell.yaml and poses it from what it hears on
+topics: no node reads another node's memory.  The cores use only the few
+methods below.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from cobot_twin.core.config import CellConfig
+
+
+@dataclass(frozen=True)
+class Contact:
+    robot_link: str
+    human_link: str
+    point: tuple[float, float, float]  # on the robot
+    distance: float  # <= 0: touching or penetrating
+
+
+class Scene:
+    def __init__(self, cell: CellConfig, robot: bool = True) -> None:
+        self.cell = cell
+        self.client = pb.connect(pb.DIRECT)
+        self._static: list[int] = [self._static_body(s) for s in cell.static]
+        self.robot: int | None = None
+        self._robot_joints: list[int] = []
+        self._robot_links: dict[int, str] = {}
+        self.tcp_index = -1
+        if robot:
+            self.robot = pb.loadURDF(str(cell.robot.urdf), basePosition=cell.robot.base, useFixedBase=True,
+                                     physicsClientId=self.client)
+            by_name = {}
+            for j in range(pb.getNumJoints(self.robot, physicsClientId=self.client)):
+                info = pb.getJointInfo(self.robot, j, physicsClientId=self.client)
+                by_name[info[1].decode()] = j
+                self._robot_links[j] = info[12].decode()
+                if info[12].decode() == cell.robot.tcp_link:
+                    self.tcp_index = j
+            missing = [n for n in cell.robot.joints if n not in by_name]
+            if missing or self.tcp_index < 0:
+                raise ValueError(f"{cell.robot.urdf}: expected the joints {list(cell.robot.joints)} and the link "
+                                 f"{cell.robot.tcp_link!r}, missing {missing or [cell.robot.tcp_link]}")
+            self._robot_joints = [by_name[n] for n in cell.robot.joints]
+            self.set_robot(cell.robot.poses[cell.robot.start_pose])
+        self.humans: dict[str, int] = {}
+        self._human_joints: dict[str, dict[str, int]] = {}
+        self._human_links: dict[str, dict[int, str]] = {}
+
+    def _static_body(self, s) -> int:  # noqa: ANN001 - StaticBody
+        if s.shape == "box":
+            half = [x / 2 for x in s.size]
+            col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
+            vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=s.color, physicsClientId=self.client)
+        else:
+            col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=s.size[0], height=s.size[1], physicsClientId=self.client)
+            vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=s.size[0], length=s.size[1], rgbaColor=s.color,
+                                       physicsClientId=self.client)
+        return pb.createMultiBody(0, col, vis, basePosition=s.at, physicsClientId=self.client)
+
+    # ------------------------------------------------------------ robot
+    def set_robot(self, q: Sequence[float]) -> None:
+        assert self.robot is not None
+        for j, value in zip(self._robot_joints, q, strict=True):
+            pb.resetJointState(self.robot, j, float(value), physicsClientId=self.client)
+
+    def tcp(self) -> np.ndarray:
+        assert self.robot is not None
+        state = pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True, physicsClientId=self.client)
+        return np.array(state[4])
+
+    def robot_link_positions(self) -> np.ndarray:
+        """World positions of every robot link frame (for link speeds)."""
+        assert self.robot is not None
+        states = pb.getLinkStates(self.robot, list(self._robot_links), computeForwardKinematics=True,
+                                  physicsClientId=self.client)
+        return np.array([s[4] for s in states])
+
+    def robot_link_names(self) -> list[str]:
+        return list(self._robot_links.values())
+
+    # ------------------------------------------------------------ humans
+    def set_human(self, human_id: str, names: Sequence[str], positions: Sequence[float]) -> None:
+        if human_id not in self.humans:
+            body = pb.loadURDF(str(self.cell.human.urdf), useFixedBase=True, physicsClientId=self.client)
+            joints, links = {}, {}
+            for j in range(pb.getNumJoints(body, physicsClientId=self.client)):
+                info = pb.getJointInfo(body, j, physicsClientId=self.client)
+                joints[info[1].decode()] = j
+                links[j] = info[12].decode()
+            self.humans[human_id], self._human_joints[human_id], self._human_links[human_id] = body, joints, links
+        body, joints = self.humans[human_id], self._human_joints[human_id]
+        for name, value in zip(names, positions, strict=True):
+            if name in joints:
+                pb.resetJointState(body, joints[name], float(value), physicsClientId=self.client)
+
+    def human_link_position(self, human_id: str, link: str) -> np.ndarray:
+        body = self.humans[human_id]
+        index = next(i for i, n in self._human_links[human_id].items() if n == link)
+        return np.array(pb.getLinkState(body, index, computeForwardKinematics=True, physicsClientId=self.client)[4])
+
+    def robot_contacts(self, human_id: str, margin: float = 0.0) -> list[Contact]:
+        """Robot-human pairs of links closer than ``margin``."""
+        if self.robot is None or human_id not in self.humans:
+            return []
+        found = []
+        links = self._human_links[human_id]
+        for pt in pb.getClosestPoints(self.robot, self.humans[human_id], margin, physicsClientId=self.client):
+            found.append(Contact(self._robot_links.get(pt[3], "base_link"), links.get(pt[4], "pelvis"), tuple(pt[5]), pt[8]))
+        return found
+
+    def human_within(self, human_id: str, center: Sequence[float], radius: float) -> bool:
+        """Is any part of the person within ``radius`` of ``center``?"""
+        if human_id not in self.humans:
+            return False
+        probe = pb.createCollisionShape(pb.GEOM_SPHERE, radius=radius, physicsClientId=self.client)
+        body = pb.createMultiBody(0, probe, -1, basePosition=center, physicsClientId=self.client)
+        try:
+            return bool(pb.getClosestPoints(body, self.humans[human_id], 0.0, physicsClientId=self.client))
+        finally:
+            pb.removeBody(body, physicsClientId=self.client)
+
+    # ------------------------------------------------------------ sensing
+    def ray_cast(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(hit fraction along each ray, 1.0 for none; body id hit, -1 for none)."""
+        fractions = np.ones(len(starts))
+        bodies = np.full(len(starts), -1)
+        batch = pb.MAX_RAY_INTERSECTION_BATCH_SIZE
+        for lo in range(0, len(starts), batch):
+            hits = pb.rayTestBatch(starts[lo:lo + batch].tolist(), ends[lo:lo + batch].tolist(), physicsClientId=self.client)
+            for i, hit in enumerate(hits):
+                bodies[lo + i], fractions[lo + i] = hit[0], hit[2] if hit[0] >= 0 else 1.0
+        return fractions, bodies
+
+    def is_human(self, body: int) -> bool:
+        return body in self.humans.values()
+
+    def close(self) -> None:
+        if self.client >= 0:
+            pb.disconnect(physicsClientId=self.client)
+            self.client = -1

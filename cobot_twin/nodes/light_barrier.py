@@ -1,0 +1,9 @@
+"""Entry point of the light barrier twin (cobot_twin.nodes.sensor_nodes)."""
+
+from cobot_twin.nodes.sensor_nodes import LightBarrierNode as NODE
+from cobot_twin.nodes.sensor_nodes import barrier_main, build_parser
+
+__all__ = ["NODE", "build_parser"]
+
+if __name__ == "__main__":
+    raise SystemExit(barrier_main())

@@ -1,0 +1,173 @@
+"""The robot twin node: converts messages to the robot core's inputs and its outputs to messages.
+
+Publishes what a UR driver publishes (joint_states, speed scaling) and the
+robot's side of the controller's interface (activity, location, safety mode
+in force, the notification lamps it drives through its digital outputs),
+the part-present events of its gripper, and the ground-truth accidents.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from cobot_msgs.msg import (
+    AccidentEvent,
+    ActivityStatus,
+    DistanceMeasurement,
+    OperatorNotification,
+    RegionEvent,
+    RiskState,
+    RobotModeRequest,
+    SafetyModeRequest,
+    WorkpieceEvent,
+)
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+from trajectory_msgs.msg import JointTrajectory
+
+from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
+from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.seeding import node_rng
+from cobot_safety.sim.spin import node_process
+from cobot_twin.core.robot import RobotInputs, RobotOutputs, RobotTwin
+from cobot_twin.core.scene import Scene
+from cobot_twin.nodes.common import SAFETY_CONTROLLER, Setup, add_common, by_sender, fill
+
+NOTIFY = {Channel.CELL_NOTIFICATION_REQUEST: NotificationChannel.CELL,
+          Channel.WORKBENCH_NOTIFICATION_REQUEST: NotificationChannel.WORKBENCH}
+
+
+class RobotNode(LockstepNode):
+    phase = Phase.MACHINES
+
+    def __init__(self, args: argparse.Namespace, name: str = "robot") -> None:
+        super().__init__(name)
+        self.setup = setup = Setup.of(args)
+        self.safety_requester = args.safety_requester
+        self.scene = Scene(setup.geometry)
+        self.core = RobotTwin(setup.geometry, setup.twin, setup.modes, self.scene)
+        self.state = self.core.initial()
+        self.rng = node_rng(args.seed, self.get_name())
+        self.joint_names = list(setup.geometry.robot.joints)
+        t = setup.topic
+        self.pub = {
+            "joints": self.publisher(JointState, t(Device.JOINT_STATES)),
+            "status": self.publisher(ActivityStatus, t(Channel.ROBOT_STATUS)),
+            "mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS)),
+            "region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION)),
+            "scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
+            "cell_lamp": self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
+            "bench_lamp": self.publisher(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS)),
+            "parts": self.publisher(WorkpieceEvent, t(Device.WORKPIECES)),
+            "accidents": self.publisher(AccidentEvent, t(Device.ACCIDENTS)),
+        }
+        self.topic_of = {
+            "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY)),
+            "activity": self.subscription(RobotModeRequest, t(Channel.ROBOT_REQUEST), sort_key=by_sender),
+            "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=by_sender),
+            Channel.CELL_NOTIFICATION_REQUEST: self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_REQUEST)),
+            Channel.WORKBENCH_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
+                                                                       t(Channel.WORKBENCH_NOTIFICATION_REQUEST)),
+            "distance": self.subscription(DistanceMeasurement, t(Channel.DISTANCE)),
+            "risk": self.subscription(RiskState, t(Device.RISK_STATE)),
+            "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=by_sender),
+            "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender),
+        }
+        self.first = True
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        topic = self.topic_of
+        goal = None
+        trajectory = inbox.latest(topic["goal"])
+        if trajectory is not None:
+            index = {n: i for i, n in enumerate(trajectory.joint_names)}
+            if all(n in index for n in self.joint_names):
+                points = tuple(tuple(float(p.positions[index[n]]) for n in self.joint_names) for p in trajectory.points)
+                times = tuple(from_time_msg(p.time_from_start) for p in trajectory.points)
+                if points:
+                    goal = (points, times)
+            else:
+                self.get_logger().warning(f"ignoring a trajectory without the joints {self.joint_names}")
+        safety = [m for m in inbox.all(topic["activity"]) if m.requester == self.safety_requester]
+        process = [m for m in inbox.all(topic["activity"]) if m.requester != self.safety_requester]
+        modes = inbox.all(topic["mode"])
+        notes = []
+        for key, channel in NOTIFY.items():
+            notes += [(int(channel), int(m.signal)) for m in inbox.all(topic[key])]
+        distance = inbox.latest(topic["distance"])
+        humans = {m.header.frame_id: tuple(m.position) for m in inbox.all(topic["humans"])}
+        parts = tuple((m.place, m.action) for m in inbox.all(topic["parts"]) if m.actor_id != self.get_name())
+        inputs = RobotInputs(
+            goal=goal,
+            safety_activity=Activity(safety[-1].requested_activity) if safety else None,
+            process_activity=Activity(process[-1].requested_activity) if process else None,
+            mode=SafetyMode(modes[-1].mode) if modes else None,
+            notifications=tuple(notes),
+            separation=float(distance.distance) if distance is not None else None,
+            heard_safety=bool(inbox.all(topic["risk"])),
+            humans=tuple(sorted(humans.items())),
+            workpieces=parts,
+        )
+        self.state, out = self.core.step(self.state, inputs, step.dt_s, self.rng)
+        self._publish(out)
+
+    def _publish(self, out: RobotOutputs) -> None:
+        stamp, s, name = self.stamp(), self.state, self.get_name()
+        self.pub["joints"].publish(fill(JointState(), stamp, name=self.joint_names, position=list(out.q),
+                                        velocity=list(out.velocity)))
+        if self.first or out.activity is not None:
+            self.pub["status"].publish(fill(ActivityStatus(), stamp, actor_id=name, activity=int(s.activity)))
+        if self.first or out.mode is not None:
+            self.pub["mode"].publish(fill(SafetyModeRequest(), stamp, mode=int(s.mode), requester=name,
+                                          reason="watchdog: the safety controller is silent" if s.watchdog_tripped else ""))
+        if out.region_left is not None:
+            self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region_left), entered=False))
+        if out.region is not None:
+            self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region[0]), entered=True))
+        if self.first or out.scaling is not None:
+            self.pub["scaling"].publish(Float64(data=float(round(s.scaling, 3))))
+        lamps = dict(s.lamps)
+        for channel, key in ((NotificationChannel.CELL, "cell_lamp"), (NotificationChannel.WORKBENCH, "bench_lamp")):
+            if self.first or any(c == channel for c, _ in out.lamps):
+                self.pub[key].publish(fill(OperatorNotification(), stamp, channel=int(channel), signal=int(lamps[channel]),
+                                           requester=name))
+        for place, action in out.workpieces:
+            self.pub["parts"].publish(fill(WorkpieceEvent(), stamp, actor_id=name, place=int(place), action=int(action)))
+        for a in out.accidents:
+            self.pub["accidents"].publish(fill(
+                AccidentEvent(), stamp, kind=int(a.kind), factor=self.factor_of(a), bodies=[f"{name}/{a.robot_link}", f"{a.human}/{a.human_link}"],
+                relative_speed=float(a.speed), force=float(a.force), safety_mode=int(a.mode),
+                description=f"{a.kind.name}: {name} {a.robot_link} hit {a.human} {a.human_link} at {a.speed:.2f} m/s "
+                            f"in {a.mode.name}"))
+        self.first = False
+
+    def factor_of(self, accident: Any) -> str:
+        """The factor a contact belongs to: at the bench HRW, elsewhere in the cell HS (config/cell.yaml)."""
+        factors = self.setup.geometry.accident_factors
+        hand = self.scene.human_link_position(accident.human, accident.human_link)
+        return factors["contact_at_bench"] if self.setup.geometry.human.bench.contains(hand) else factors["contact_in_cell"]
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "mode": self.state.mode.name, "scaling": self.state.scaling,
+                "watchdog_tripped": self.state.watchdog_tripped, "q": list(self.state.q)}
+
+
+NODE = RobotNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--safety-requester", default=SAFETY_CONTROLLER,
+                        help="node name of the safety controller, whose requests win over the process controller's")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), RobotNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

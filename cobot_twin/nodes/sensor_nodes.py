@@ -1,0 +1,101 @@
+"""The sensor twin nodes: the laser scanner (a LaserScan, like a SICK driver's) and the light barrier.
+
+Both build the cell in their own pybullet world and pose the robot and the
+people from joint_states and the humans' joint states: they see only what a
+real sensor would.  ``--silence-at T`` makes a sensor stop publishing at
+sim time T while its node runs on, as a failed device does.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from cobot_msgs.msg import LightGateTrigger
+from sensor_msgs.msg import JointState, LaserScan
+
+from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.seeding import node_rng
+from cobot_safety.sim.spin import node_process
+from cobot_twin.core.human import JOINTS as HUMAN_JOINTS
+from cobot_twin.core.scene import Scene
+from cobot_twin.core.sensors import LaserScanner, LightBarrier
+from cobot_twin.nodes.common import Setup, add_common, by_sender, fill
+
+
+class _SensorNode(LockstepNode):
+    phase = Phase.SENSORS
+
+    def __init__(self, args: argparse.Namespace, name: str) -> None:
+        super().__init__(name)
+        self.setup = Setup.of(args)
+        self.scene = Scene(self.setup.geometry)
+        self.silence_at = args.silence_at
+        self.rng = node_rng(args.seed, self.get_name())
+        self.t_joints = self.subscription(JointState, self.setup.topic(Device.JOINT_STATES))
+        self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=by_sender)
+
+    def _pose_scene(self, inbox: Any) -> None:
+        joints = inbox.latest(self.t_joints)
+        if joints is not None:
+            index = {n: i for i, n in enumerate(joints.name)}
+            self.scene.set_robot([joints.position[index[n]] for n in self.setup.geometry.robot.joints])
+        for m in inbox.all(self.t_humans):
+            self.scene.set_human(m.header.frame_id, HUMAN_JOINTS if not m.name else list(m.name), list(m.position))
+
+    def silent(self, step: StepInfo) -> bool:
+        return self.silence_at is not None and step.stamp_s >= self.silence_at - 1e-9
+
+
+class LaserScannerNode(_SensorNode):
+    def __init__(self, args: argparse.Namespace, name: str = "laser_scanner") -> None:
+        super().__init__(args, name)
+        self.scanner = LaserScanner(self.setup.geometry, self.scene)
+        self.scan = self.publisher(LaserScan, self.setup.topic(Device.SCAN))
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        self._pose_scene(inbox)
+        if self.silent(step):
+            return
+        s = self.scanner.scan(max(step.dt_s, self.setup.twin.step), self.rng)
+        msg = fill(LaserScan(), self.stamp(), angle_min=s.angle_min, angle_max=s.angle_max, angle_increment=s.angle_increment,
+                   time_increment=s.scan_time / len(s.ranges), scan_time=s.scan_time, range_min=s.range_min,
+                   range_max=s.range_max, ranges=s.ranges.tolist())
+        msg.header.frame_id = self.setup.geometry.laser.frame_id
+        self.scan.publish(msg)
+
+
+class LightBarrierNode(_SensorNode):
+    def __init__(self, args: argparse.Namespace, name: str = "light_barrier") -> None:
+        super().__init__(args, name)
+        self.barrier = LightBarrier(self.setup.geometry, self.scene)
+        self.gate = self.publisher(LightGateTrigger, self.setup.topic(Channel.LIGHT_BARRIER))
+        self.last: tuple[int, int] | None = None
+        self.last_sent = -1e9
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        self._pose_scene(inbox)
+        if self.silent(step):
+            return
+        beams = self.barrier.beams()
+        state = (beams.broken > 0, beams.broken)
+        if state != self.last or step.stamp_s - self.last_sent >= self.setup.twin.barrier_heartbeat - 1e-9:
+            self.gate.publish(fill(LightGateTrigger(), self.stamp(), gate_id=self.setup.geometry.barrier_id,
+                                   broken=beams.broken > 0, beams_broken=beams.broken, beam_count=beams.count))
+            self.last, self.last_sent = state, step.stamp_s
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--silence-at", type=float, default=None, help="stop publishing at this sim time (a failure)")
+    return parser
+
+
+def laser_main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), LaserScannerNode, argv)
+
+
+def barrier_main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), LightBarrierNode, argv)

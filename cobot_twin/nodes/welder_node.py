@@ -1,0 +1,100 @@
+"""The spot welder twin node: activity, sparks, welded parts, and WS accidents (ground truth)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from cobot_msgs.msg import (
+    AccidentEvent,
+    ActivityStatus,
+    RegionEvent,
+    RiskState,
+    WelderModeRequest,
+    WorkpieceEvent,
+)
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool
+
+from cobot_safety.encodings import AccidentKind, Activity, Region, WorkpieceAction, WorkpiecePlace
+from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.seeding import node_rng
+from cobot_safety.sim.spin import node_process
+from cobot_twin.core.scene import Scene
+from cobot_twin.core.welder import WelderInputs, WelderState, WelderTwin
+from cobot_twin.nodes.common import SAFETY_CONTROLLER, Setup, add_common, by_sender, fill
+
+
+class WelderNode(LockstepNode):
+    phase = Phase.MACHINES
+
+    def __init__(self, args: argparse.Namespace, name: str = "welder") -> None:
+        super().__init__(name)
+        self.setup = setup = Setup.of(args)
+        self.safety_requester = args.safety_requester
+        self.core = WelderTwin(setup.geometry, setup.twin, Scene(setup.geometry, robot=False))
+        self.state = WelderState()
+        self.rng = node_rng(args.seed, self.get_name())
+        t = setup.topic
+        self.status = self.publisher(ActivityStatus, t(Channel.WELDER_STATUS))
+        self.sparks = self.publisher(Bool, t(Device.SPARKS))
+        self.parts = self.publisher(WorkpieceEvent, t(Device.WORKPIECES))
+        self.accidents = self.publisher(AccidentEvent, t(Device.ACCIDENTS))
+        self.t_request = self.subscription(WelderModeRequest, t(Channel.WELDER_REQUEST), sort_key=by_sender)
+        self.t_risk = self.subscription(RiskState, t(Device.RISK_STATE))
+        self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
+        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender)
+        self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=by_sender)
+        self.first = True
+
+    def on_step(self, step: StepInfo, inbox: Any) -> None:
+        requests = inbox.all(self.t_request)
+        safety = [m for m in requests if m.requester == self.safety_requester]
+        process = [m for m in requests if m.requester != self.safety_requester]
+        region = inbox.latest(self.t_region)
+        humans = {m.header.frame_id: tuple(m.position) for m in inbox.all(self.t_humans)}
+        inputs = WelderInputs(
+            safety_activity=Activity(safety[-1].requested_activity) if safety else None,
+            process_activity=Activity(process[-1].requested_activity) if process else None,
+            heard_safety=bool(inbox.all(self.t_risk)),
+            robot_region=(Region(region.region), bool(region.entered)) if region is not None else None,
+            workpieces=tuple((m.place, m.action) for m in inbox.all(self.t_parts) if m.actor_id != self.get_name()),
+            humans=tuple(sorted(humans.items())),
+        )
+        self.state, out = self.core.step(self.state, inputs, step.dt_s, self.rng)
+        stamp, name = self.stamp(), self.get_name()
+        if self.first or out.activity is not None:
+            self.status.publish(fill(ActivityStatus(), stamp, actor_id=name, activity=int(self.state.activity)))
+        if self.first or out.sparks is not None:
+            self.sparks.publish(Bool(data=self.state.sparks))
+        if out.welded:
+            self.parts.publish(fill(WorkpieceEvent(), stamp, actor_id=name, place=int(WorkpiecePlace.GRIPPER),
+                                    action=int(WorkpieceAction.WELDED)))
+        for human in out.exposures:
+            self.accidents.publish(fill(
+                AccidentEvent(), stamp, kind=int(AccidentKind.WS), factor=self.setup.geometry.accident_factors["sparks"],
+                bodies=[f"{name}/sparks", human], description=f"WS: {human} in the spark zone of the active {name}"))
+        self.first = False
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "activity": self.state.activity.name, "progress": self.state.progress,
+                "welded": self.state.part_welded}
+
+
+NODE = WelderNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--safety-requester", default=SAFETY_CONTROLLER)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return node_process(build_parser(), WelderNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
