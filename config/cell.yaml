@@ -18,13 +18,13 @@ static:
   - {name: receptacle_right, box: [0.2, 0.2, 0.02], at: [0.35, 1.05, 0.81], color: [0.2, 0.8, 0.4, 1]}
   - {name: welder, box: [0.45, 0.5, 1.3], at: [1.35, -0.6, 0.65], color: [0.85, 0.75, 0.15, 1]}
   - {name: electrode, box: [0.16, 0.04, 0.04], at: [1.05, -0.6, 0.98], color: [0.3, 0.3, 0.3, 1]}
-  # the fence, down to the floor (a kick plate), with the gate gap at x = 2.2, y in [-0.2, 0.6]
+  # the fence, down to the floor (a kick plate), with the gate in the front, x in [1.4, 2.0]
   - {name: fence_back, box: [3.2, 0.04, 2.0], at: [0.6, -1.4, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
   - {name: fence_left, box: [0.04, 2.65, 2.0], at: [-1.0, -0.075, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
   - {name: fence_front_left, box: [0.35, 0.04, 2.0], at: [-0.825, 1.25, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
-  - {name: fence_front_right, box: [1.55, 0.04, 2.0], at: [1.425, 1.25, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
-  - {name: fence_right_lower, box: [0.04, 1.2, 2.0], at: [2.2, -0.8, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
-  - {name: fence_right_upper, box: [0.04, 0.65, 2.0], at: [2.2, 0.925, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
+  - {name: fence_front_middle, box: [0.75, 0.04, 2.0], at: [1.025, 1.25, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
+  - {name: fence_front_right, box: [0.2, 0.04, 2.0], at: [2.1, 1.25, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
+  - {name: fence_right, box: [0.04, 2.65, 2.0], at: [2.2, -0.075, 1.0], color: [0.9, 0.9, 0.2, 0.35]}
 
 robot:
   urdf: ur10.urdf
@@ -62,14 +62,13 @@ human:
     start: [-0.1, 1.45, -1.5708]
     bench_left: [-0.1, 1.45, -1.5708]
     bench_right: [0.6, 1.45, -1.5708]
-    aisle_left: [-0.1, 1.85, 0.0]      # a step back from the bench, clear of the light curtain
-    aisle_right: [0.6, 1.85, 3.1416]
-    outside_corner: [2.6, 1.85, -1.5708]
-    gate_outside: [2.6, 0.2, -1.5708]
-    gate: [2.2, 0.2, 3.1416]
-    cell_inside: [1.75, 0.3, 3.1416]
+    aisle_left: [-0.1, 1.9, 0.0]       # a step back from the bench, clear of the light curtain
+    aisle_right: [0.6, 1.9, 3.1416]
+    gate_outside: [1.7, 1.9, -1.5708]
+    gate: [1.7, 1.25, -1.5708]
+    cell_inside: [1.55, 0.65, -1.5708]
     weld_spot: [0.95, -0.15, -1.5708]
-    second_start: [3.2, 1.85, 3.1416]
+    second_start: [3.0, 1.85, 3.1416]
   reach_targets:
     place_left: [-0.35, 1.1, 0.86]
     rest_on_bench: [-0.15, 1.19, 0.85]

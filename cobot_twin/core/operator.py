@@ -56,7 +56,6 @@ class OperatorState:
     decisions: tuple[tuple[int, bool], ...] = ()  # channel -> obey? for the current notification
     region: Region = Region.AT_TABLE
     stop_seen_for: float = 0.0
-    reset_done: bool = False
     time: float = 0.0
 
     @property
@@ -191,8 +190,11 @@ class OperatorTwin:
               out: OperatorOutputs) -> tuple[OperatorState, float]:
         if not s.started:
             if not all(self.holds(c, s.seen) for c in step.until):
-                return s, 0.0
-            s = replace(s, started=True)
+                waited = s.elapsed + dt
+                if step.timeout is None or waited < step.timeout - 1e-12:
+                    return replace(s, elapsed=waited), 0.0
+                out.decisions.append(f"gives up waiting for {' and '.join(step.until)} after {step.timeout:g} s")
+            s = replace(s, started=True, elapsed=0.0)
         if step.obey is not None:
             channel = CHANNEL[step.obey.channel]
             if dict(s.seen.lamps).get(channel) == NotificationSignal.LEAVE_AREA:
@@ -213,15 +215,14 @@ class OperatorTwin:
         return self._next(s), elapsed - need
 
     def _reset_button(self, s: OperatorState, dt: float, out: OperatorOutputs) -> OperatorState:
-        """Outside the cell, hands down, the cell in a protective stop: press reset after a while."""
-        if s.seen.mode != SafetyMode.STOPPED:
-            return replace(s, stop_seen_for=0.0, reset_done=False)
-        if s.reset_done or s.region != Region.AT_TABLE or any(abs(a) > 1e-6 for a in s.pose.right_arm):
-            return s
+        """Outside the cell, hands down, the cell in a protective stop: press reset after a while,
+        and again after as long if the cell stays stopped."""
+        if s.seen.mode != SafetyMode.STOPPED or s.region != Region.AT_TABLE or any(abs(a) > 1e-6 for a in s.pose.right_arm):
+            return replace(s, stop_seen_for=0.0)
         waited = s.stop_seen_for + dt
-        if waited >= self.twin.reset_delay:
+        if waited >= self.twin.reset_delay - 1e-9:
             out.reset = True
-            return replace(s, stop_seen_for=waited, reset_done=True)
+            return replace(s, stop_seen_for=0.0)
         return replace(s, stop_seen_for=waited)
 
     # ------------------------------------------------------------ ground truth

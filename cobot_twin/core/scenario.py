@@ -39,6 +39,7 @@ class Step:
     take_part: str | None = None
     wait: str | float | None = None  # a named wait or seconds
     until: tuple[str, ...] = ()  # conditions that must all hold before the wait starts
+    timeout: float | None = None  # a person waits this long for the conditions, then goes on anyway
     obey: Obey | None = None
     line: int | None = None
 
@@ -74,7 +75,7 @@ class Scenario:
 
 
 def _step(src: Src, cell: CellConfig, waits: dict[str, float], constants: set[str]) -> Step:
-    src.only("walk", "reach", "place", "take", "withdraw", "wait", "until", "obey")
+    src.only("walk", "reach", "place", "take", "withdraw", "wait", "until", "timeout", "obey")
     kinds = [k for k in ("walk", "reach", "withdraw", "wait", "until") if src.has(k)]
     if not kinds or (len(kinds) > 1 and set(kinds) != {"wait", "until"}):
         raise src.fail("one of walk, reach, withdraw, or wait/until", ", ".join(kinds) or "none of them")
@@ -114,6 +115,13 @@ def _step(src: Src, cell: CellConfig, waits: dict[str, float], constants: set[st
         for i, name in zip(items, until, strict=True):
             if name not in CONDITIONS:
                 raise i.fail("a condition the operator can see (" + ", ".join(CONDITIONS) + ")", repr(name))
+    timeout = None
+    if src.has("timeout"):
+        if not until:
+            raise src["timeout"].fail("a timeout only with until", "a timeout without conditions")
+        timeout = src["timeout"].number()
+        if timeout <= 0:
+            raise src["timeout"].fail("seconds > 0", repr(src["timeout"].value))
     obey = None
     if src.has("obey"):
         o = src["obey"].only("channel", "ignore_probability")
@@ -124,7 +132,7 @@ def _step(src: Src, cell: CellConfig, waits: dict[str, float], constants: set[st
         if constant not in constants:
             raise o["ignore_probability"].fail("a constant of the process model", repr(constant))
         obey = Obey(channel, constant)
-    return Step("wait", wait=wait, until=until, obey=obey, line=src.line)
+    return Step("wait", wait=wait, until=until, timeout=timeout, obey=obey, line=src.line)
 
 
 def load_scenario(path: Path, cell: CellConfig, constants: set[str]) -> Scenario:

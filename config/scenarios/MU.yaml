@@ -19,7 +19,7 @@ operators:
       - wait: enter_workbench
       - {reach: place_left, place: left}
       - {reach: rest_on_bench}
-      - {until: robot_at_table, wait: at_workbench}
+      - {until: robot_at_table, timeout: 10, wait: at_workbench}
       - withdraw: true
       - walk: [aisle_left, aisle_right, bench_right]
       - {until: [part_at_right, robot_away_from_table], wait: 0.5}
@@ -29,10 +29,10 @@ operators:
     start: second_start
     steps:
       - {until: robot_at_table, wait: 0.0}
-      - walk: [outside_corner, gate_outside, gate]
+      - walk: [gate_outside, gate]
       - wait: enter_cell
       - walk: [cell_inside]
-      - {until: welder_sparks, wait: 0.0}
+      - {until: welder_sparks, timeout: 10, wait: 0.0}
       - walk: [weld_spot]
       - wait: at_welder
       - walk: [cell_inside, gate, gate_outside, second_start]

@@ -22,15 +22,15 @@ operators:
       - wait: enter_workbench
       - {reach: place_left, place: left}
       - {reach: rest_on_bench}
-      - {until: robot_at_table, wait: at_workbench, obey: {channel: workbench, ignore_probability: pf_opWithDrawArm}}
+      - {until: robot_at_table, timeout: 10, wait: at_workbench, obey: {channel: workbench, ignore_probability: pf_opWithDrawArm}}
       - withdraw: true
-      - walk: [aisle_left, outside_corner, gate_outside, gate]
+      - walk: [aisle_left, gate_outside, gate]
       - wait: enter_cell
       - walk: [cell_inside]
-      - {until: welder_sparks, wait: 0.0}
+      - {until: welder_sparks, timeout: 30, wait: 0.0}
       - walk: [weld_spot]
       - {wait: at_welder, obey: {channel: cell, ignore_probability: pf_opExitPlant}}
-      - walk: [cell_inside, gate, gate_outside, outside_corner, aisle_right, bench_right]
+      - walk: [cell_inside, gate, gate_outside, aisle_right, bench_right]
       - {until: [part_at_right, robot_away_from_table], wait: 0.5}
       - {reach: take_right, take: right}
       - withdraw: true
