@@ -44,7 +44,7 @@ MSG_INPUTS := msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg \
 help:
 	@echo "make setup      create $(VENV) with everything pinned, build cobot_msgs into it"
 	@echo "make test       setup, then run the test suite (pytest test/)"
-	@echo "make run        setup, then run the demo node graph (ARGS='--duration 10' to change it)"
+	@echo "make run        setup, then run the twin: use case U with the synthesised controller (ARGS='--json' etc.)"
 	@echo "make lint       setup, then ruff check"
 	@echo "make lock       regenerate requirements-lock.txt from requirements.txt in a scratch venv"
 	@echo "make clean      remove build/ and the setup stamps (forces a re-install, keeps downloads)"

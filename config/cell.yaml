@@ -96,9 +96,9 @@ laser_scanner:
   position: [1.1, -0.3, 0.2]  # at the welder's foot, scanning a plane 0.2 m above the floor
   heading: 2.3562            # the middle of the field of view, towards the cell
   field_of_view: 4.7124      # 270 degrees
-  increment: 0.00872665      # 0.5 degrees: 541 rays
+  increment: 0.01745329      # 1 degree: 271 rays (3.5 cm apart at 2 m; a leg is 14 cm wide)
   range_min: 0.05
-  range_max: 10.0
+  range_max: 5.0
   noise_sd: 0.005            # range noise [m], seeded
 
 light_barrier:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +37,9 @@ class Setup:
 
     @classmethod
     def of(cls, args: argparse.Namespace) -> "Setup":
-        return cls(args.config or config_dir())
+        """One Setup per configuration folder and process: composed nodes share the parsed,
+        read-only configuration instead of each parsing every file again."""
+        return _setup(Path(args.config or config_dir()).resolve())
 
     @cached_property
     def cell(self) -> Cell:
@@ -61,6 +63,11 @@ class Setup:
 
     def topic(self, key: str) -> str:
         return self.topics[key].name
+
+
+@lru_cache(maxsize=None)
+def _setup(folder: Path) -> Setup:
+    return Setup(folder)
 
 
 def by_sender(msg: Any) -> tuple[int, int, str]:

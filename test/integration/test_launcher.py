@@ -11,8 +11,8 @@ from launcher_run import LauncherRun, process_alive
 
 from cobot_safety.launch.supervisor import EXIT_DISCOVERY_TIMEOUT, EXIT_NODE_FAILED
 
-LISTENER = "mode_listener=cobot_safety.demo.mode_listener"
-SENSOR = "distance_sensor=cobot_safety.demo.distance_sensor --rate 5"
+LISTENER = "mode_listener=demo_listener"
+SENSOR = "distance_sensor=demo_sensor --rate 5"
 # Short enough that the escalation test finishes soon, and the bound it implies.
 SIGINT_S, SIGTERM_S = 4.0, 2.0
 SHUTDOWN_BOUND_S = SIGINT_S + SIGTERM_S + 2.0
@@ -142,7 +142,7 @@ def test_duration_run_with_a_stubborn_node_fails(ros_domain, ros_child_env) -> N
     ("node", "message"),
     [
         ("nonsense", "expected a node as 'NAME=MODULE [ARG ...]', found 'nonsense'"),
-        ("9lives=cobot_safety.demo.mode_listener", "expected a node label of letters"),
+        ("9lives=demo_listener", "expected a node label of letters"),
         ("x=not/a/module", "expected a dotted Python module name for 'x', found 'not/a/module'"),
     ],
 )

@@ -26,18 +26,22 @@ def test_expected_console_scripts_are_declared() -> None:
     assert {
         "cobot-launch",
         "cobot-run-graph",
-        "cobot-demo-distance-sensor",
-        "cobot-demo-mode-listener",
         "cobot-synthesis",
+        "cobot-clock",
+        "cobot-robot-twin",
+        "cobot-welder-twin",
+        "cobot-operator-twin",
+        "cobot-laser-scanner-twin",
+        "cobot-light-barrier-twin",
+        "cobot-range-classifier",
+        "cobot-safety-controller",
+        "cobot-process-controller",
+        "cobot-snooper",
     } <= names
 
 
 @pytest.mark.parametrize("ep", ENTRY_POINTS, ids=lambda ep: ep.name)
 def test_console_script_resolves_to_a_callable(ep: importlib.metadata.EntryPoint) -> None:
-    if importlib.util.find_spec(ep.module) is None and ep.module.startswith(
-        "cobot_safety.synthesis."
-    ):
-        pytest.skip(f"{ep.module} is not written yet (declared ahead for the synthesis CLI)")
     assert callable(ep.load())
     assert Path(sys.prefix, "bin", ep.name).exists()
 

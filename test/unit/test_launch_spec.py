@@ -13,17 +13,17 @@ from cobot_safety.launch.supervisor import LaunchOptions
 
 
 def test_module_node_runs_this_interpreter_and_remaps_the_node_name() -> None:
-    spec = module_node("sensor_2", "cobot_safety.demo.distance_sensor", "--rate", "5")
+    spec = module_node("sensor_2", "cobot_twin.nodes.robot_node", "--rate", "5")
     assert spec.argv[0] == sys.executable
     assert spec.argv[-3:] == ("--ros-args", "-r", "__node:=sensor_2")
     assert spec.fully_qualified_ros_name == "/sensor_2"
 
 
 def test_parse_node_splits_shell_words() -> None:
-    spec = parse_node("s=cobot_safety.demo.distance_sensor --sensor-id 'left finder'")
+    spec = parse_node("s=cobot_twin.nodes.robot_node --sensor-id 'left finder'")
     assert spec.argv[1:5] == (
         "-m",
-        "cobot_safety.demo.distance_sensor",
+        "cobot_twin.nodes.robot_node",
         "--sensor-id",
         "left finder",
     )
