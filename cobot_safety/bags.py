@@ -43,3 +43,11 @@ def typestore() -> Any:
         types.update(get_types_from_msg(path.read_text(), f"cobot_msgs/msg/{path.stem}"))
     store.register(types)
     return store
+
+
+def custom_data(bag: Path) -> dict[str, str]:
+    """The custom data of a bag's metadata.yaml (rosbags' Reader does not expose it)."""
+    import yaml
+
+    info = yaml.safe_load((Path(bag) / "metadata.yaml").read_text()).get("rosbag2_bagfile_information", {})
+    return {str(k): str(v) for k, v in (info.get("custom_data") or {}).items()}

@@ -56,6 +56,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--without", action="append", default=[], metavar="NODE", help="leave a node out (a real device replaces it)")
     p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO", help="remap a topic for every node")
     p.add_argument("--domain-id", type=int, default=None, help="put the graph on this ROS_DOMAIN_ID")
+    p.add_argument("--member", action="append", default=[], metavar="NODE",
+                   help="a node started outside run_graph that joins the lockstep run (a replay, a simulator)")
     p.add_argument("--sim-limit", type=float, default=None, help="end the run after this much sim time")
     p.add_argument("--fault", action="append", default=[], metavar="kill:NODE@T|silence:NODE@T",
                    help="inject a fault at sim time T (for tests)")
@@ -102,7 +104,7 @@ def _options(args: argparse.Namespace) -> tuple[GraphOptions, dict[str, Any]]:
         step=twin.step, sim_limit=args.sim_limit or scenario.sim_limit or twin.sim_limit, linger=twin.linger,
         controller=controller, constants=constants, bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without), silence=silence, meta=meta,
-        process_status=topics[Device.PROCESS_STATUS].name)
+        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
     return opts, {"topics": topics, "scenario": scenario, "faults": faults}
 
 

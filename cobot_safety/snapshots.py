@@ -16,7 +16,13 @@ from typing import Any
 
 import numpy as np
 
-from cobot_safety.encodings import Activity, DistanceClass, FactorPhase, NotificationChannel, SafetyMode
+from cobot_safety.encodings import (
+    Activity,
+    DistanceClass,
+    FactorPhase,
+    NotificationChannel,
+    SafetyMode,
+)
 
 WIDTH, HEIGHT = 480, 360
 

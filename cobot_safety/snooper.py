@@ -23,7 +23,7 @@ from typing import Any
 from rosgraph_msgs.msg import Clock
 
 from cobot_safety.bags import typestore
-from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg
+from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg, sender_key
 from cobot_safety.sim.protocol import CLOCK_TOPIC, EVERYTHING, Phase
 from cobot_safety.sim.spin import node_process
 
@@ -68,15 +68,23 @@ class SnooperNode(LockstepNode):
         return [EVERYTHING]
 
     def on_match(self, msg: Any) -> None:
-        for topic, kind in zip(msg.topics, msg.types, strict=True):
-            self._record(topic, kind)
+        for topic, kind, publishers in zip(msg.topics, msg.types, msg.publishers, strict=True):
+            self._record(topic, kind, publishers > 1)
 
-    def _record(self, topic: str, kind: str) -> None:
+    def _record(self, topic: str, kind: str, several: bool = False) -> None:
+        """Subscribe raw; where several members publish, sort each step's messages by sender
+        (deserialising just for that), so that the bag's order does not depend on DDS."""
         if topic in self.types or topic.startswith(IGNORED_PREFIXES):
             return
         module, _, name = kind.split("/")
         cls = getattr(__import__(f"{module}.msg", fromlist=[name]), name)
-        self.subscription(cls, topic, raw=True)
+        key = None
+        if several and hasattr(cls, "get_fields_and_field_types") and "header" in cls.get_fields_and_field_types():
+            from rclpy.serialization import deserialize_message
+
+            def key(raw: bytes, cls: Any = cls) -> Any:
+                return sender_key(deserialize_message(raw, cls))
+        self.subscription(cls, topic, sort_key=key, raw=True)
         self._connect(topic, kind)
 
     def _connect(self, topic: str, kind: str) -> None:
@@ -87,8 +95,8 @@ class SnooperNode(LockstepNode):
     def poll(self) -> None:
         super().poll()
         now = time.monotonic()
-        if now - self.last_scan < GRAPH_SCAN_S or self.closed:
-            return
+        if self._match is None or now - self.last_scan < GRAPH_SCAN_S or self.closed:
+            return  # the members' topics first, from the match; then anything else in the graph
         self.last_scan = now
         for topic, kinds in self.get_topic_names_and_types():
             if topic not in self.types and len(kinds) == 1 and kinds[0].count("/") == 2:
@@ -101,7 +109,8 @@ class SnooperNode(LockstepNode):
         self._write(inbox, round(step.stamp_s * 1e9))
 
     def _write(self, inbox: Any, stamp_ns: int) -> None:
-        for topic, raw in inbox.everything():
+        # topic by topic in name order, each in its canonical order: the bag's order is the run's
+        for topic, raw in sorted(inbox.everything(), key=lambda item: item[0]):
             if topic not in self.connections:
                 continue
             ns = stamp_ns

@@ -31,3 +31,21 @@ def ros_child_env(ros_domain: int) -> dict[str, str]:
     env = child_environment(sys.executable, ros_domain)
     env["PYTHONPATH"] = str(HELPERS) + (":" + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     return env
+
+
+@pytest.fixture(scope="module")
+def ros_domain_module() -> Iterator[int]:
+    """A ROS_DOMAIN_ID for a module's shared run (a module-scoped fixture cannot use ros_domain)."""
+    from cobot_safety.launch.domain import lease_domain_id
+
+    with lease_domain_id() as lease:
+        yield lease.domain_id
+
+
+@pytest.fixture(scope="module")
+def ros_child_env_module(ros_domain_module: int) -> dict[str, str]:
+    from cobot_safety.launch.child_env import child_environment
+
+    env = child_environment(sys.executable, ros_domain_module)
+    env["PYTHONPATH"] = str(HELPERS) + (":" + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    return env

@@ -335,6 +335,8 @@ def _supervise(
         if on_poll is not None:
             on_poll(children)
         if lead is not None and lead.poll() == 0:
+            # the others were told to finish by the lead; give them the time to end on their own
+            _wait_all(children, options.sigint_timeout_s, stop, len(stop.received), options.poll_interval_s)
             return LaunchResult(EXIT_OK, f"{lead.name} ended the run", domain_id, seconds)
         failure = _first_failure(children, tolerated, options.lead)
         if failure is not None:

@@ -56,6 +56,7 @@ class GraphOptions:
     meta: dict[str, str] = field(default_factory=dict)
     config: Path | None = None
     process_status: str = "process/status"  # the process controller's status topic: it ends the run
+    outside_members: list[str] = field(default_factory=list)  # nodes started elsewhere that join the lockstep run
 
 
 def operator_node_name(person: str) -> str:
@@ -94,7 +95,7 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
                 args += ["--snapshots", str(opts.snapshots)]
         nodes.append(Node(name, module, tuple(args)))
     nodes = [n for n in nodes if n.name not in opts.without]
-    members = [n.name for n in nodes]
+    members = [n.name for n in nodes] + list(opts.outside_members)
     clock = Node(CLOCK, CLOCK_MODULE, ("--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",
                                        "--sim-limit", f"{opts.sim_limit:g}", "--linger", f"{opts.linger:g}", "--until-cycle",
                                        "--process-status", opts.process_status))

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.bags import typestore
+from cobot_safety.bags import custom_data, typestore
 from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
 from cobot_safety.interface.topics import Channel, Device, InterfaceMap
 
@@ -61,7 +61,8 @@ def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
     cycle_time: float | None = None
     end = 0.0
     with Reader(path) as reader:
-        metadata = {str(k): str(v) for k, v in (getattr(reader, "custom_data", None) or {}).items()}
+        metadata = custom_data(path)
+        recorded.update({c.topic: 0 for c in reader.connections})
         for connection, stamp, raw in reader.messages():
             recorded[connection.topic] += 1
             t = stamp * 1e-9

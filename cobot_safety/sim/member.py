@@ -49,6 +49,14 @@ def from_time_msg(stamp: Any) -> float:
     return stamp.sec + stamp.nanosec * 1e-9
 
 
+def sender_key(msg: Any) -> tuple[int, int, str]:
+    """Sort key for topics with several publishers: the step, then who sent it (within one
+    sender the arrival order is kept, the sort being stable).  The sender is the field that
+    names it in the cell's messages: actor_id, requester, or the header's frame_id."""
+    who = getattr(msg, "actor_id", "") or getattr(msg, "requester", "") or msg.header.frame_id
+    return (msg.header.stamp.sec, msg.header.stamp.nanosec, who)
+
+
 @dataclass(frozen=True)
 class StepInfo:
     step: int

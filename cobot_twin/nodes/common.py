@@ -11,6 +11,7 @@ from typing import Any
 from cobot_safety.interface.topics import InterfaceMap, load_interface
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.paths import config_dir
+from cobot_safety.sim.member import sender_key as by_sender
 from cobot_twin.core.config import (
     CellConfig,
     SafetyModes,
@@ -19,6 +20,8 @@ from cobot_twin.core.config import (
     load_safety_modes,
     load_twin_config,
 )
+
+__all__ = ["SAFETY_CONTROLLER", "Setup", "add_common", "by_sender", "fill"]
 
 SAFETY_CONTROLLER = "safety_controller"  # default node name of the safety controller (its requests win)
 
@@ -68,13 +71,6 @@ class Setup:
 @lru_cache(maxsize=None)
 def _setup(folder: Path) -> Setup:
     return Setup(folder)
-
-
-def by_sender(msg: Any) -> tuple[int, int, str]:
-    """Sort key for topics with several publishers: the step, then who sent it (arrival order
-    within one sender is kept, the sort being stable)."""
-    who = getattr(msg, "actor_id", "") or getattr(msg, "requester", "") or msg.header.frame_id
-    return (msg.header.stamp.sec, msg.header.stamp.nanosec, who)
 
 
 def fill(msg: Any, stamp: Any, **fields: Any) -> Any:

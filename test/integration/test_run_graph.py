@@ -1,40 +1,31 @@
-"""`python -m cobot_safety.run_graph`, as `make run` calls it."""
+"""`python -m cobot_safety.run_graph`: bad arguments are refused before anything starts."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
+from pathlib import Path
 
-HANG_GUARD_S = 120.0
-
-
-def _run(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "cobot_safety.run_graph", *args],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=HANG_GUARD_S,
-    )
+from twin import run_graph
 
 
-def test_demo_graph_exchanges_messages_and_summarises(ros_domain, ros_child_env) -> None:
-    done = _run("--duration", "2", "--domain-id", str(ros_domain), env=ros_child_env)
-    assert done.returncode == 0, done.stdout + done.stderr
-    out = done.stdout.splitlines()
-    assert out[0].startswith(
-        f"cobot_safety demo graph: 2 node processes on ROS_DOMAIN_ID {ros_domain}"
-    )
-    assert out[-1] == "result: OK: messages went both ways"
-    sensor = next(line for line in out if line.startswith("  distance_sensor: published "))
-    published = int(sensor.split("published ")[1].split()[0])
-    assert published > 0
-    # Node logs and launcher messages stay on stderr, prefixed.
-    assert "[launch] all 2 nodes discovered" in done.stderr
-    assert not any(line.startswith("[") for line in out)
+def test_a_negative_rate_is_refused(ros_child_env) -> None:
+    done, summary = run_graph("--rate", "-1", env=ros_child_env)
+    assert done.returncode == 2 and summary is None
+    assert "--rate: expected >= 0, found -1.0" in done.stderr
 
 
-def test_bad_duration_is_refused(ros_child_env) -> None:
-    done = _run("--duration", "0", env=ros_child_env)
+def test_an_unknown_node_to_leave_out_is_named(ros_child_env, tmp_path: Path) -> None:
+    done, _ = run_graph("--without", "laser", "--bag", str(tmp_path / "bag"), env=ros_child_env)
     assert done.returncode == 2
-    assert "expected --duration > 0 seconds, found 0.0" in done.stderr
+    assert "--without: expected nodes of the graph (operator, robot, welder, laser_scanner" in done.stderr
+    assert "found laser" in done.stderr
+
+
+def test_an_existing_bag_is_never_overwritten(ros_child_env, tmp_path: Path) -> None:
+    (tmp_path / "bag").mkdir()
+    done, _ = run_graph("--bag", str(tmp_path / "bag"), env=ros_child_env)
+    assert done.returncode == 2 and "--bag: expected a path that does not exist yet" in done.stderr
+
+
+def test_bad_waits_are_refused(ros_child_env, tmp_path: Path) -> None:
+    done, _ = run_graph("--waits", "1,2", "--bag", str(tmp_path / "bag"), env=ros_child_env)
+    assert done.returncode == 2 and "--waits: expected 4 values (enter_workbench, at_workbench, enter_cell, at_welder)" in done.stderr

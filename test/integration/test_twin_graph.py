@@ -1,0 +1,172 @@
+"""The twin's node graph end to end: real processes, real DDS, real pybullet, real bags.
+
+The default run (use case U, the shipped controller, every node in its own
+process) is the one `make run` makes; the other tests vary one thing each.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from twin import canonical_stream, controller_decisions, messages, run_graph
+
+from cobot_safety.encodings import SafetyMode
+
+FACTORS = ("HC", "HRW", "HS")
+
+
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory, ros_child_env_module, ros_domain_module):
+    bag = tmp_path_factory.mktemp("default") / "bag"
+    done, summary = run_graph("--bag", str(bag), "--domain-id", str(ros_domain_module), env=ros_child_env_module)
+    assert done.returncode == 0, done.stdout + done.stderr[-4000:]
+    assert summary is not None
+    return bag, summary, done.stderr
+
+
+def test_use_case_u_handles_every_factor_without_accident(default_run) -> None:
+    _bag, s, _ = default_run
+    assert s["accidents"] == [] and s["cycle_completed"] is True
+    for name in FACTORS:
+        outcome = s["factors"][name]
+        assert outcome["activated"] >= 1 and outcome["mitigated"] >= 1 and outcome["resumed"] >= 1, (name, outcome)
+
+
+def test_every_node_has_its_own_process(default_run) -> None:
+    _bag, s, stderr = default_run
+    assert s["processes"] == len(s["nodes"]) == 10 and not s["composed"]
+    pids = {line.split("(pid ")[1].split(")")[0] for line in stderr.splitlines() if line.startswith("[launch] started ")}
+    assert len(pids) == 10
+    assert stderr.count("exit code 0, stopped by itself") == 10
+
+
+def test_the_bag_holds_every_message_published(default_run) -> None:
+    bag, s, _ = default_run
+    assert s["lost"] == {} and len(s["recorded"]) >= 8
+    assert sum(s["recorded"].values()) == len(messages(bag))
+
+
+def test_standard_readers_read_the_bag(default_run) -> None:
+    from mcap.reader import make_reader
+    from rosbags.highlevel import AnyReader
+
+    bag, s, _ = default_run
+    with AnyReader([bag]) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        scans = [reader.deserialize(raw, c.msgtype) for c, _, raw in reader.messages() if c.topic == "/scan"]
+    assert counts == s["recorded"]
+    assert scans and len(scans[0].ranges) == 271 and scans[0].header.frame_id == "laser"
+    mcap_file = next(bag.glob("*.mcap"))
+    with mcap_file.open("rb") as handle:
+        reader = make_reader(handle)
+        by_channel: dict[str, int] = {}
+        for _schema, channel, _message in reader.iter_messages():
+            by_channel[channel.topic] = by_channel.get(channel.topic, 0) + 1
+        schemas = {schema.name for schema in reader.get_summary().schemas.values()}
+    assert by_channel == {t: n for t, n in s["recorded"].items() if n}
+    assert "cobot_msgs/msg/RiskState" in schemas and "sensor_msgs/msg/LaserScan" in schemas
+
+
+def test_the_bag_names_seed_scenario_and_controller(default_run) -> None:
+    import hashlib
+
+    from cobot_safety import bags
+
+    bag, s, _ = default_run
+    meta = bags.custom_data(bag)
+    assert meta[bags.META_SEED] == str(s["seed"]) and meta[bags.META_SCENARIO].endswith("U.yaml")
+    controller = Path(meta[bags.META_CONTROLLER])
+    assert meta[bags.META_CONTROLLER_SHA256] == hashlib.sha256(controller.read_bytes()).hexdigest()
+
+
+def test_composed_and_separate_runs_record_the_same_messages(default_run, tmp_path, ros_child_env, ros_domain) -> None:
+    bag, s, _ = default_run
+    composed = tmp_path / "composed"
+    done, c = run_graph("--compose", "--bag", str(composed), "--domain-id", str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert c["processes"] == 1 and c["phase_changes"] == s["phase_changes"] and c["factors"] == s["factors"]
+    assert canonical_stream(composed) == canonical_stream(bag)
+
+
+def test_without_a_controller_the_operator_is_hurt(tmp_path, ros_child_env, ros_domain) -> None:
+    done, s = run_graph("--compose", "--controller", "none", "--bag", str(tmp_path / "bag"), "--domain-id",
+                        str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert {a["kind"] for a in s["accidents"]} >= {"WS"}
+    assert all(v == {"activated": 0, "mitigated": 0, "resumed": 0} for v in s["factors"].values())
+
+
+def test_always_stop_is_safe_and_slower(default_run, tmp_path, ros_child_env, ros_domain) -> None:
+    done, s = run_graph("--compose", "--controller", "always-stop", "--bag", str(tmp_path / "bag"), "--domain-id",
+                        str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert s["accidents"] == [] and s["cycle_completed"] and s["hard_stops"] >= 2
+    assert s["cycle_time"] > default_run[1]["cycle_time"] * 1.5
+
+
+@pytest.mark.parametrize("fault", ["kill:safety_controller@8", "silence:laser_scanner@8", "kill:light_barrier@8"])
+def test_a_fault_ends_with_the_robot_stopped_and_nobody_hurt(fault, tmp_path, ros_child_env, ros_domain) -> None:
+    bag = tmp_path / "bag"
+    done, s = run_graph("--fault", fault, "--sim-limit", "30", "--bag", str(bag), "--domain-id", str(ros_domain),
+                        env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert s["accidents"] == [] and s["lost"] == {}
+    modes = messages(bag, "/safety/mode_status")
+    assert SafetyMode(modes[-1][2].mode) == SafetyMode.STOPPED and modes[-1][1] < 12.0
+    joints = messages(bag, "/joint_states")
+    assert all(abs(v) < 1e-9 for _, t, m in joints if t > 20.0 for v in m.velocity)
+    if fault.startswith("kill"):
+        assert s["killed"] == [fault.split(":")[1].split("@")[0]]
+
+
+def test_a_replayed_laser_gives_the_same_decisions(default_run, tmp_path, ros_child_env, ros_domain) -> None:
+    """The laser twin leaves; a node outside run_graph replays its recorded scans on the same domain."""
+    import subprocess
+    import sys
+
+    bag, _s, _ = default_run
+    replay = subprocess.Popen([sys.executable, "-m", "replay_scans", "--bag", str(bag), "--ros-args", "-r",
+                               "__node:=scan_replay"], env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              text=True)
+    try:
+        second = tmp_path / "replayed"
+        done, s = run_graph("--compose", "--without", "laser_scanner", "--member", "scan_replay", "--bag", str(second),
+                            "--domain-id", str(ros_domain), env=ros_child_env)
+        assert done.returncode == 0, done.stderr[-3000:]
+    finally:
+        replay.terminate()
+        replay.wait(20)
+    assert "laser_scanner" not in s["nodes"]
+    assert controller_decisions(second) == controller_decisions(bag) != []
+
+
+def test_a_topic_can_be_remapped_for_every_node(tmp_path, ros_child_env, ros_domain) -> None:
+    done, s = run_graph("--compose", "--remap", "scan:=front/scan", "--storage", "sqlite3", "--bag", str(tmp_path / "bag"),
+                        "--domain-id", str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "/front/scan" in s["recorded"] and "/scan" not in s["recorded"] and s["cycle_completed"]
+    assert next((tmp_path / "bag").glob("*.db3")).stat().st_size > 0
+
+
+def test_snapshots_show_every_change_of_risk_phase(tmp_path, ros_child_env, ros_domain) -> None:
+    from PIL import Image
+
+    folder = tmp_path / "snaps"
+    done, s = run_graph("--compose", "--snapshots", str(folder), "--bag", str(tmp_path / "bag"), "--domain-id",
+                        str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    steps_with_changes = len({t for t, _f, _p in s["phase_changes"]})
+    pictures = sorted(folder.glob("*.png"))
+    assert len(pictures) == steps_with_changes + 1  # and the first step
+    assert Image.open(pictures[1]).size == (480, 360)
+
+
+def test_a_bad_scenario_names_file_line_and_field(tmp_path, ros_child_env) -> None:
+    text = (Path(__file__).resolve().parents[2] / "config" / "scenarios" / "U.yaml").read_text().replace("walk: [weld_spot]", "walk: [weld_spott]")
+    scenario = tmp_path / "broken.yaml"
+    scenario.write_text(text)
+    done, s = run_graph("--scenario", str(scenario), "--bag", str(tmp_path / "bag"), env=ros_child_env)
+    assert done.returncode == 2 and s is None
+    assert f"{scenario}:" in done.stderr and "expected a place of config/cell.yaml" in done.stderr
+    assert "found 'weld_spott'" in done.stderr and not (tmp_path / "bag").exists()
