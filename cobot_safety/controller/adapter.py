@@ -83,6 +83,7 @@ class SafetyAdapter:
         """The first observation (the model's initial state, overridden by what arrived)."""
         monitored = self.cell.risk.interface.monitored
         self.view = {v: int(view[v]) for v in monitored}
+        self.last_known = dict(self.view)  # the start is the model's initial state
         if self.table is not None:
             self.controller = Controller(self.table, self.view)
             self.phases = dict(self.controller.risk)

@@ -151,7 +151,7 @@ class ClockCore:
         self.state, self.state_since = state, now
 
     def _advance(self, now: float) -> Action | None:
-        waited = now - (self.state_since or now)
+        waited = now - (self.state_since if self.state_since is not None else now)
         if self.state == "collect":
             missing = sorted(set(self.settings.members) - set(self.declarations) - set(self.dropped))
             if missing:

@@ -1,0 +1,40 @@
+"""The twin's configuration, loaded once, and scenes built from it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cobot_twin.core.config import load_cell_config, load_safety_modes, load_twin_config
+from cobot_twin.core.scene import Scene
+
+CONFIG = Path(__file__).resolve().parents[2] / "config"
+
+
+@pytest.fixture(scope="session")
+def cell_config():
+    return load_cell_config(CONFIG / "cell.yaml")
+
+
+@pytest.fixture(scope="session")
+def twin_config():
+    return load_twin_config(CONFIG / "twin.yaml")
+
+
+@pytest.fixture(scope="session")
+def modes():
+    return load_safety_modes(CONFIG / "safety-modes.yaml")
+
+
+@pytest.fixture
+def scene(cell_config):
+    s = Scene(cell_config)
+    yield s
+    s.close()
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(7)
