@@ -39,13 +39,14 @@ PROJECT_STAMP := $(VENV)/.stamp-project
 MSG_INPUTS := msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg \
     $(wildcard msg_defs/msg/*.msg)
 
-.PHONY: help setup test run lint lock clean distclean
+.PHONY: help setup test run lint lock clean distclean controller
 
 help:
 	@echo "make setup      create $(VENV) with everything pinned, build cobot_msgs into it"
 	@echo "make test       setup, then run the test suite (pytest test/)"
 	@echo "make run        setup, then run the twin: use case U with the synthesised controller (ARGS='--json' etc.)"
 	@echo "make lint       setup, then ruff check"
+	@echo "make controller setup, then regenerate config/controllers/default.json (pareto choice, policy table)"
 	@echo "make lock       regenerate requirements-lock.txt from requirements.txt in a scratch venv"
 	@echo "make clean      remove build/ and the setup stamps (forces a re-install, keeps downloads)"
 	@echo "make distclean  remove build/ and $(VENV)"
@@ -112,6 +113,12 @@ run: setup
 
 lint: setup
 	$(VENV)/bin/ruff check .
+
+# The shipped controller: the pareto choice of the models, as a policy table.
+controller: setup
+	rm -rf build/pareto
+	$(VENV_PY) -m cobot_safety.synthesis pareto --out build/pareto
+	$(VENV_PY) -m cobot_safety.synthesis policy --chosen build/pareto/chosen.json --out config/controllers/default.json
 
 lock: $(VENV_STAMP)
 	$(VENV_PY) tools/lock_requirements.py --python $(PYTHON) \

@@ -31,6 +31,8 @@ class RangeClassifierNode(LockstepNode):
         self.out = self.publisher(DistanceMeasurement, setup.topic(Channel.DISTANCE))
         self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN))
         self.sensor_id = args.sensor_id
+        self.last: int | None = None
+        self.changed_steps: list[int] = []  # steps in which the classification changed (for the benchmarks)
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         for scan in inbox.all(self.t_scan):
@@ -42,6 +44,12 @@ class RangeClassifierNode(LockstepNode):
                        close_threshold=self.core.close)
             msg.header.frame_id = scan.header.frame_id
             self.out.publish(msg)
+            if int(m.classification) != self.last:
+                self.last = int(m.classification)
+                self.changed_steps.append(step.step)
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "changed_steps": self.changed_steps}
 
 
 NODE = RangeClassifierNode

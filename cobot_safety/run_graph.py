@@ -63,6 +63,8 @@ def parser() -> argparse.ArgumentParser:
                    help="inject a fault at sim time T (for tests)")
     p.add_argument("--discovery-timeout", type=float, default=30.0)
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    p.add_argument("--keep-summaries", type=Path, default=None, metavar="DIR",
+                   help="keep every node's own summary (JSON) in this folder")
     return p
 
 
@@ -136,6 +138,12 @@ def main(argv: list[str] | None = None) -> int:
             wall = time.monotonic()
             outcome = _run(nodes, lease.domain_id, args, extra["faults"])
             wall = time.monotonic() - wall
+        if args.keep_summaries is not None:
+            import shutil
+
+            args.keep_summaries.mkdir(parents=True, exist_ok=True)
+            for path in summaries.glob("*.json"):
+                shutil.copy(path, args.keep_summaries / path.name)
         return _report(args, opts, nodes, summaries, extra, outcome, wall)
 
 

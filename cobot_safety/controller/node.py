@@ -87,7 +87,8 @@ class SafetyControllerNode(LockstepNode):
         self.sensor_channels = {self.bindings[s].status.channel: s for s in self.adapter.sensors}
         self.started = False
         self.log: list[str] = []
-        self.decision_wall_s: list[float] = []
+        self.decision_wall_s: list[float] = []  # the decision itself: inputs to published requests
+        self.command_steps: list[tuple[int, float]] = []  # (step, monotonic time the requests were out)
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         began = time.perf_counter()
@@ -117,6 +118,7 @@ class SafetyControllerNode(LockstepNode):
             self.risk.publish(fill(RiskState(), stamp, **fields))
         if decision.commands:
             self.decision_wall_s.append(time.perf_counter() - began)
+            self.command_steps.append((step.step, time.monotonic()))
         for line in decision.events + ([f"{', '.join(decision.actions)}"] if decision.actions else []):
             self.log.append(f"{step.stamp_s:.2f} s: {line}")
             if decision.events:
@@ -125,7 +127,7 @@ class SafetyControllerNode(LockstepNode):
     def summary(self) -> dict[str, Any]:
         return {**super().summary(), "controller": self.description, "sha256": self.sha256,
                 "unknown_observations": self.adapter.unknowns, "failsafe": self.adapter.failsafe, "log": self.log,
-                "decision_wall_s": self.decision_wall_s}
+                "decision_wall_s": self.decision_wall_s, "command_steps": self.command_steps}
 
 
 NODE = SafetyControllerNode

@@ -120,7 +120,7 @@ class LockstepNode(Node):
         self.finished = False
         self.stopped_cleanly = False
         self.steps_run = 0
-        self.step_seconds: list[float] = []  # wall time of each on_step, for the benchmarks
+        self.timeline: list[tuple[int, float, float]] = []  # (step, monotonic start, end) of each phase run
         clock = self.get_clock()
         clock._set_ros_time_is_active(True)  # sim time, set from the lockstep clock's steps
         clock.set_ros_time_override(Time(seconds=0, clock_type=clock.clock_type))
@@ -244,9 +244,9 @@ class LockstepNode(Node):
         info = StepInfo(int(msg.step), stamp, 0.0 if self._last_stamp is None else stamp - self._last_stamp)
         self._last_stamp = stamp
         inbox = self._take_inbox()
-        started = time.perf_counter()
+        started = time.monotonic()
         self.on_step(info, inbox)
-        self.step_seconds.append(time.perf_counter() - started)
+        self.timeline.append((info.step, started, time.monotonic()))
         self.steps_run += 1
         ack = self._counts(self._new_ack(AckKind.DONE))
         ack.step, ack.phase = msg.step, msg.phase
@@ -280,7 +280,7 @@ class LockstepNode(Node):
     def summary(self) -> dict[str, Any]:
         return {"node": self.get_name(), "steps": self.steps_run, "stopped_cleanly": self.stopped_cleanly,
                 "published": {t: p.count for t, p in self._counted.items()},
-                "received": dict(self._gate.received)}
+                "received": dict(self._gate.received), "timeline": self.timeline}
 
 
 RECORD_ALL = (EVERYTHING,)

@@ -74,6 +74,7 @@ class LightBarrierNode(_SensorNode):
         self.gate = self.publisher(LightGateTrigger, self.setup.topic(Channel.LIGHT_BARRIER))
         self.last: tuple[int, int] | None = None
         self.last_sent = -1e9
+        self.changed_steps: list[int] = []
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         self._pose_scene(inbox)
@@ -84,7 +85,12 @@ class LightBarrierNode(_SensorNode):
         if state != self.last or step.stamp_s - self.last_sent >= self.setup.twin.barrier_heartbeat - 1e-9:
             self.gate.publish(fill(LightGateTrigger(), self.stamp(), gate_id=self.setup.geometry.barrier_id,
                                    broken=beams.broken > 0, beams_broken=beams.broken, beam_count=beams.count))
+            if self.last is None or state[0] != self.last[0]:
+                self.changed_steps.append(step.step)
             self.last, self.last_sent = state, step.stamp_s
+
+    def summary(self) -> dict[str, Any]:
+        return {**super().summary(), "changed_steps": self.changed_steps}
 
 
 def build_parser() -> argparse.ArgumentParser:
