@@ -21,7 +21,9 @@ def test_a_wheel_installed_into_another_prefix_finds_its_config(tmp_path: Path) 
     assert build.returncode == 0, build.stderr
     prefix = tmp_path / "prefix"
     install = subprocess.run(
-        [sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--prefix", str(prefix), *map(str, wheels.glob("*.whl"))],
+        # --ignore-installed: never uninstall the venv's own (editable) cobot_safety on the way
+        [sys.executable, "-m", "pip", "install", "--no-deps", "--ignore-installed", "-q", "--prefix", str(prefix),
+         *map(str, wheels.glob("*.whl"))],
         capture_output=True, text=True, timeout=300)
     assert install.returncode == 0, install.stderr
     site = next(prefix.glob("lib/python3*/site-packages"))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from twin import run_graph
+from twin_run import run_graph
 
 
 def test_a_negative_rate_is_refused(ros_child_env) -> None:

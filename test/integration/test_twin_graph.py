@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from twin import canonical_stream, controller_decisions, messages, run_graph
+from twin_run import canonical_stream, controller_decisions, messages, run_graph
 
 from cobot_safety.encodings import SafetyMode
 

@@ -15,7 +15,7 @@ ENTRY_POINTS = sorted(
     (
         ep
         for ep in importlib.metadata.entry_points(group="console_scripts")
-        if ep.value.startswith("cobot_safety.")
+        if ep.value.startswith(("cobot_safety.", "cobot_twin."))
     ),
     key=lambda ep: ep.name,
 )

@@ -19,10 +19,16 @@ class Sensor(Node):
     def __init__(self, args: argparse.Namespace) -> None:
         super().__init__("distance_sensor")
         self.published = 0
+        self.waited = False
         self._pub = self.create_publisher(DistanceMeasurement, "distance_status", RELIABLE)
         self.create_timer(1.0 / args.rate, self._tick)
 
     def _tick(self) -> None:
+        if self._pub.get_subscription_count() == 0:
+            if not self.waited:
+                self.get_logger().info("waiting for a subscriber on distance_status")
+            self.waited = True
+            return
         distance = 0.2 + (self.published % 10) * 0.35
         self._pub.publish(DistanceMeasurement(distance=distance, classification=int(classify_distance(distance))))
         self.published += 1

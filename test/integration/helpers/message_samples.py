@@ -90,6 +90,40 @@ def samples() -> dict[str, Any]:
             safety_mode=m.SafetyModeRequest.SSMON,
             description="sparks reached the operator",
         ),
+        "WorkpieceEvent": m.WorkpieceEvent(
+            header=_header(11),
+            actor_id="robot",
+            place=m.WorkpieceEvent.GRIPPER,
+            action=m.WorkpieceEvent.WELDED,
+        ),
+        "ProcessStatus": m.ProcessStatus(
+            header=_header(12),
+            action="rw_weldStep",
+            waiting_for="the operator to take the welded workpiece",
+            cycles_completed=3,
+            cycle_completed=True,
+        ),
+        "SimStep": m.SimStep(
+            header=_header(13),
+            kind=m.SimStep.STOP,
+            step=4242,
+            phase=5,
+            topics=["/scan", "/joint_states"],
+            counts=[17, 18],
+            publishers=[1, 2],
+            types=["sensor_msgs/msg/LaserScan", "sensor_msgs/msg/JointState"],
+        ),
+        "StepAck": m.StepAck(
+            header=_header(14),
+            kind=m.StepAck.DONE,
+            member="laser_scanner",
+            step=4242,
+            phase=2,
+            topics=["/scan"],
+            types=["sensor_msgs/msg/LaserScan"],
+            counts=[4243],
+            subscriptions=["/joint_states", "/humans/joint_states"],
+        ),
     }
 
 
