@@ -173,7 +173,7 @@ def _run(nodes: list[Node], domain_id: int, args: argparse.Namespace, faults: li
     finally:
         if watcher is not None:
             watcher.close()
-    return {"ok": result.ok, "reason": result.reason, "exit_code": result.exit_code, "killed": sorted(killer.killed),
+    return {"ok": result.ok, "reason": result.reason, "exit_code": result.exit_code, "killed": dict(killer.times),
             "processes": len(specs)}
 
 

@@ -24,7 +24,7 @@ from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
 class ComposedResult:
     ok: bool
     reason: str
-    killed: list[str] = field(default_factory=list)
+    killed: dict[str, float] = field(default_factory=dict)  # node -> sim time of the kill
     discovery_s: float = 0.0
 
 
@@ -72,7 +72,7 @@ def run_composed(nodes: list[Node], domain_id: int, remaps: list[str], stop: Sto
                     n, args = alive.pop(fault.node)
                     executor.remove_node(n)
                     _finish(n, args)
-                    result.killed.append(fault.node)
+                    result.killed[fault.node] = round(clock.core.sim_time_s, 3)
         flush([n._ack for n, _ in alive.values() if hasattr(n, "_ack")])
         if clock.finished is None:
             result = ComposedResult(False, "stopped by a signal", result.killed)

@@ -77,7 +77,7 @@ class Killer:
         self.pending = [f for f in faults if f.kind == "kill"]
         self.now = now
         self.killed: set[str] = set()
-        self.log: list[str] = []
+        self.times: dict[str, float] = {}  # node -> sim time of the kill
 
     def poll(self, children: list) -> None:  # noqa: ANN001 - launch.children.ChildProcess
         t = self.now()
@@ -91,4 +91,4 @@ class Killer:
                         os.killpg(pid, signal.SIGKILL)
                     except ProcessLookupError:
                         pass
-                    self.log.append(f"killed {fault.node} at {t:.2f} s sim")
+                    self.times[fault.node] = round(t, 3)

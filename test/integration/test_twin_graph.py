@@ -112,12 +112,12 @@ def test_a_fault_ends_with_the_robot_stopped_and_nobody_hurt(fault, tmp_path, ro
                         env=ros_child_env)
     assert done.returncode == 0, done.stderr[-3000:]
     assert s["accidents"] == [] and s["lost"] == {}
+    node = fault.split(":")[1].split("@")[0]
+    at = s["killed"][node] if fault.startswith("kill") else 8.0  # a kill lands when the runner sees the time pass
     modes = messages(bag, "/safety/mode_status")
-    assert SafetyMode(modes[-1][2].mode) == SafetyMode.STOPPED and modes[-1][1] < 12.0
+    assert SafetyMode(modes[-1][2].mode) == SafetyMode.STOPPED and at < modes[-1][1] <= at + 1.0
     joints = messages(bag, "/joint_states")
-    assert all(abs(v) < 1e-9 for _, t, m in joints if t > 20.0 for v in m.velocity)
-    if fault.startswith("kill"):
-        assert s["killed"] == [fault.split(":")[1].split("@")[0]]
+    assert all(abs(v) < 1e-9 for _, t, m in joints if t > at + 2.0 for v in m.velocity)
 
 
 def test_a_replayed_laser_gives_the_same_decisions(default_run, tmp_path, ros_child_env, ros_domain) -> None:
@@ -170,3 +170,38 @@ def test_a_bad_scenario_names_file_line_and_field(tmp_path, ros_child_env) -> No
     assert done.returncode == 2 and s is None
     assert f"{scenario}:" in done.stderr and "expected a place of config/cell.yaml" in done.stderr
     assert "found 'weld_spott'" in done.stderr and not (tmp_path / "bag").exists()
+
+
+def robot_moving_near_people(bag: Path, after: float, margin: float = 0.15) -> list[float]:
+    """Sim times after ``after`` at which the robot moved while a person was within ``margin`` of it."""
+    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.scene import Scene
+
+    cell = load_cell_config(Path(__file__).resolve().parents[2] / "config" / "cell.yaml")
+    scene = Scene(cell)
+    times, people, robot = [], {}, None
+    for topic, t, msg in messages(bag, "/joint_states", "/humans/joint_states"):
+        if topic == "/humans/joint_states":
+            people[msg.header.frame_id] = msg
+            continue
+        robot = msg
+        if t <= after or not any(abs(v) > 1e-6 for v in robot.velocity):
+            continue
+        scene.set_robot(list(robot.position))
+        for person, pose in people.items():
+            scene.set_human(person, list(pose.name), list(pose.position))
+            if scene.robot_contacts(person, margin):
+                times.append(round(t, 2))
+    scene.close()
+    return times
+
+
+@pytest.mark.parametrize("node", ["safety_controller", "laser_scanner", "light_barrier", "range_classifier", "welder",
+                                  "process_controller"])
+def test_killing_a_node_never_leaves_the_robot_moving_near_the_operator(node, tmp_path, ros_child_env, ros_domain) -> None:
+    bag = tmp_path / "bag"
+    done, s = run_graph("--compose", "--fault", f"kill:{node}@8", "--sim-limit", "40", "--bag", str(bag),
+                        "--domain-id", str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert list(s["killed"]) == [node] and node in s["dropped"]
+    assert s["accidents"] == [] and robot_moving_near_people(bag, after=8.0) == []
