@@ -11,7 +11,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from cobot_safety.encodings import DistanceClass, SafetyMode
-from cobot_safety.node_main import run_node
+from cobot_safety.sim.spin import node_process
 
 RELIABLE = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
 MODE = {DistanceClass.FAR: SafetyMode.NORMAL, DistanceClass.NEAR: SafetyMode.SSMON, DistanceClass.CLOSE: SafetyMode.SRMST}
@@ -33,4 +33,4 @@ class Listener(Node):
 
 
 if __name__ == "__main__":
-    raise SystemExit(run_node(argparse.ArgumentParser(), Listener))
+    raise SystemExit(node_process(argparse.ArgumentParser(), Listener))

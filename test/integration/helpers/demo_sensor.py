@@ -10,7 +10,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from cobot_safety.encodings import classify_distance
-from cobot_safety.node_main import run_node
+from cobot_safety.sim.spin import node_process
 
 RELIABLE = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -40,4 +40,4 @@ class Sensor(Node):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--rate", type=float, default=20.0)
-    raise SystemExit(run_node(parser, Sensor))
+    raise SystemExit(node_process(parser, Sensor))
