@@ -201,8 +201,22 @@ class SafetyAdapter:
         return self._predicates(observed) == self._predicates(last)
 
     def _predicates(self, observation: Mapping[str, int]) -> tuple[bool, ...]:
-        env = {**self.cell.process.enum_values, **observation}
-        return tuple(bool(evaluate(c.tree, env)) for _, c in sorted(self.cell.risk.interface.sensor_predicates.items()))
+        """What the controller's situation is made of: the sensor predicates (the causal factors
+        as it sees them) and every factor's detector guard."""
+        env = self._env(observation)
+        codes = [c for _, c in sorted(self.cell.risk.interface.sensor_predicates.items())]
+        codes += [f.detector.guard for f in self.cell.factors]
+        return tuple(bool(evaluate(c.tree, env)) for c in codes)
+
+    def _env(self, observation: Mapping[str, int]) -> dict[str, object]:
+        """Values for evaluating the model's guards over an observation: the names of values, the
+        risk model's predicates, and the observation (the guards read only monitored variables)."""
+        env: dict[str, object] = {**self.cell.process.enum_values}
+        env.update({a: i for i, a in enumerate(self.cell.risk.activity_names)})
+        env.update({m: i for i, m in enumerate(self.cell.risk.safety_modes)})
+        env.update({name: code.tree for name, code in self.cell.risk.predicates.items()})
+        env.update(observation)
+        return env
 
     def _describe(self, unknown: Unknown) -> str:
         return ", ".join(f"{k}={self._name(k, v)}" for k, v in sorted(unknown.observation))

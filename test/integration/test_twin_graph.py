@@ -205,3 +205,10 @@ def test_killing_a_node_never_leaves_the_robot_moving_near_the_operator(node, tm
     assert done.returncode == 0, done.stderr[-3000:]
     assert list(s["killed"]) == [node] and node in s["dropped"]
     assert s["accidents"] == [] and robot_moving_near_people(bag, after=8.0) == []
+
+
+def test_the_rate_holds_sim_time_to_the_wall_clock(tmp_path, ros_child_env, ros_domain) -> None:
+    done, s = run_graph("--compose", "--rate", "4", "--sim-limit", "3", "--bag", str(tmp_path / "bag"), "--domain-id",
+                        str(ros_domain), env=ros_child_env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert s["sim_seconds"] == pytest.approx(3.0) and 3.6 <= s["real_time_factor"] <= 4.05
