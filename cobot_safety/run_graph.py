@@ -212,8 +212,16 @@ def _report(args: argparse.Namespace, opts: GraphOptions, nodes: list[Node], sum
     return 0 if ok else EXIT_FAILED
 
 
+def _shown(controller: str) -> str:
+    """A controller file inside the installed configuration, as the checkout names it."""
+    try:
+        return "config/" + str(Path(controller).relative_to(config_dir()))
+    except (ValueError, ConfigNotFound):
+        return controller
+
+
 def _lines(d: dict[str, Any]) -> list[str]:
-    out = [f"cobot_safety twin: scenario {d['scenario']}, seed {d['seed']}, controller {d['controller']}",
+    out = [f"cobot_safety twin: scenario {d['scenario']}, seed {d['seed']}, controller {_shown(d['controller'])}",
            f"  {len(d['nodes'])} nodes in {d['processes']} process(es); {d['sim_seconds']:.1f} s sim in "
            f"{d['run_wall_seconds']:.1f} s wall ({d['real_time_factor']}x real time); {d['reason']}"]
     if d.get("factors") is not None:
