@@ -23,11 +23,6 @@ class Outgoing:
     fields: dict[str, object]
 
 
-def status_channels(bindings: Mapping[str, Binding]) -> dict[str, str]:
-    """Channel -> message type of everything the controller reads."""
-    return {b.status.channel: b.status.message for b in bindings.values()}
-
-
 def observation_changes(bindings: Mapping[str, Binding], channel: str, message: object) -> dict[str, int]:
     """The monitored variables a status message on ``channel`` sets, with their values."""
     return {

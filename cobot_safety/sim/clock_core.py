@@ -216,9 +216,3 @@ class ClockCore:
         self.waiting_for = self.live_members()
         self._enter("stop", now)
         return SendStop(self.counts.totals())
-
-    def next_wakeup(self, now: float) -> float | None:
-        """Wall time at which poll() may have something new without any input (pacing)."""
-        if self.state != "run" or self.waiting_for or self.settings.rate <= 0 or self.run_started_wall is None:
-            return None
-        return self.run_started_wall + (self.step + 1) * self.settings.step_s / self.settings.rate

@@ -171,10 +171,6 @@ class ClockNode(Node):
         self._logged = len(self.core.log)
         self.poll()
 
-    def next_timeout(self) -> float | None:
-        wake = self.core.next_wakeup(time.monotonic())
-        return None if wake is None else max(0.0, wake - time.monotonic())
-
     def summary(self) -> dict[str, Any]:
         c = self.core
         run_wall = (self.run_wall_ended or time.monotonic()) - (self.run_wall_started or time.monotonic())

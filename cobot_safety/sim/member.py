@@ -26,7 +26,6 @@ from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
-    EVERYTHING,
     InputGate,
     Phase,
     step_topic,
@@ -282,5 +281,3 @@ class LockstepNode(Node):
                 "published": {t: p.count for t, p in self._counted.items()},
                 "received": dict(self._gate.received), "timeline": self.timeline}
 
-
-RECORD_ALL = (EVERYTHING,)

@@ -140,9 +140,6 @@ class Scene:
                 bodies[lo + i], fractions[lo + i] = hit[0], hit[2] if hit[0] >= 0 else 1.0
         return fractions, bodies
 
-    def is_human(self, body: int) -> bool:
-        return body in self.humans.values()
-
     def close(self) -> None:
         if self.client >= 0:
             pb.disconnect(physicsClientId=self.client)

@@ -96,8 +96,7 @@ def test_the_rate_paces_the_steps_on_the_wall_clock() -> None:
     c.done("a", 0, Phase.HUMANS, {})
     c.poll(100.0)
     c.done("b", 0, Phase.SENSORS, {})
-    assert c.poll(100.05) == []  # 0.1 s of sim time takes 0.1 s of wall time
-    assert c.next_wakeup(100.05) == pytest.approx(100.1)
+    assert c.poll(100.05) == [] and c.poll(100.099) == []  # 0.1 s of sim time takes 0.1 s of wall time
     assert c.poll(100.1)[0].step == 1
 
 
