@@ -54,9 +54,7 @@ workpieces:
   tolerance: 0.04
 
 human:
-  urdf: human.urdf
-  shoulder_height: 1.4
-  reach: 0.67  # shoulder to fingertip
+  urdf: human.urdf  # its dimensions (the arm's reach) come from the URDF
   # Where the operator stands and what the hand reaches for (hand targets in world coordinates).
   places:
     start: [-0.1, 1.45, -1.5708]

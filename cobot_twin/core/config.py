@@ -17,6 +17,7 @@ from cobot_safety.encodings import Region, SafetyMode
 from cobot_safety.interface.bindings import member_name
 from cobot_safety.model.source import Src, load_yaml
 from cobot_safety.paths import config_file
+from cobot_twin.core.human import Body, body_of
 
 
 def _header(doc: Src, fmt: str, *fields: str) -> None:
@@ -86,8 +87,7 @@ class RobotCell:
 @dataclass(frozen=True)
 class HumanCell:
     urdf: Path
-    shoulder_height: float
-    reach: float
+    body: Body
     places: dict[str, tuple[float, ...]]  # x, y, yaw
     reach_targets: dict[str, tuple[float, ...]]
     cell: Box3
@@ -170,11 +170,12 @@ def load_cell_config(path: Path | None = None) -> CellConfig:
     robot = RobotCell(urdf_path(r["urdf"].text()), vec(r["base"], 3), r["tcp_link"].name(), joints, poses, start,
                       _regions(r["regions"]))
     wp = doc["workpieces"].only("left", "right", "tolerance")
-    h = doc["human"].only("urdf", "shoulder_height", "reach", "places", "reach_targets", "regions")
+    h = doc["human"].only("urdf", "places", "reach_targets", "regions")
     regions = h["regions"].only("cell", "weld_spot", "bench")
     spot = regions["weld_spot"].only("center", "radius")
+    human_urdf = urdf_path(h["urdf"].text())
     human = HumanCell(
-        urdf_path(h["urdf"].text()), positive(h["shoulder_height"]), positive(h["reach"]),
+        human_urdf, body_of(human_urdf),
         {n: vec(i, 3) for n, i in h["places"].items()}, {n: vec(i, 3) for n, i in h["reach_targets"].items()},
         _box(regions["cell"], 2), vec(spot["center"], 2), positive(spot["radius"]), _box(regions["bench"], 3))
     w = doc["welder"].only("tip", "spark_zone_radius")

@@ -165,7 +165,7 @@ class OperatorTwin:
     def _reach(self, s: OperatorState, step: Step, dt: float, out: OperatorOutputs) -> tuple[OperatorState, float]:
         if step.kind == "reach":
             assert step.target is not None
-            goal = reach(s.pose, np.array(self.cell.human.reach_targets[step.target]), self.cell.human.shoulder_height)
+            goal = reach(self.cell.human.body, s.pose, np.array(self.cell.human.reach_targets[step.target]))
             if goal is None:
                 raise ValueError(f"{self.scenario.file}:{step.line}: operator {self.script.id} cannot reach "
                                  f"{step.target} from ({s.pose.x:.2f}, {s.pose.y:.2f})")
@@ -228,7 +228,7 @@ class OperatorTwin:
     # ------------------------------------------------------------ ground truth
     def region_of(self, pose: Pose) -> Region:
         h = self.cell.human
-        if h.bench.contains(pose.hand(h.shoulder_height)):
+        if h.bench.contains(pose.hand(h.body)):
             return Region.SHARED_TBL
         inside = h.cell.contains(np.array([pose.x, pose.y]))
         if inside and math.hypot(pose.x - h.weld_spot_center[0], pose.y - h.weld_spot_center[1]) <= h.weld_spot_radius:

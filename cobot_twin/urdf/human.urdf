@@ -4,7 +4,8 @@
      floor. The planar base joints (base_x, base_y, base_yaw) place the person
      in the cell; the arm joints reach. In the base frame the person faces +x,
      the right arm is on the -y side. Every joint is published in the humans'
-     JointState, so any node can rebuild the pose. -->
+     JointState, so any node can rebuild the pose. The right arm's joint
+     origins are read by cobot_twin.core.human for its inverse kinematics. -->
 <robot name="human_operator">
   <material name="skin"><color rgba="0.9 0.75 0.6 1"/></material>
   <material name="shirt"><color rgba="0.85 0.45 0.1 1"/></material>
@@ -59,9 +60,15 @@
   <link name="r_forearm">
     <inertial><origin xyz="0 0 -0.145"/><mass value="1.5"/><inertia ixx="0.01" iyy="0.01" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="0 0 -0.145"/><geometry><cylinder radius="0.04" length="0.29"/></geometry><material name="skin"/></visual>
-    <visual><origin xyz="0 0 -0.34"/><geometry><sphere radius="0.05"/></geometry><material name="skin"/></visual>
     <collision><origin xyz="0 0 -0.145"/><geometry><cylinder radius="0.04" length="0.29"/></geometry></collision>
-    <collision><origin xyz="0 0 -0.34"/><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
+  <joint name="r_wrist" type="fixed">
+    <parent link="r_forearm"/><child link="r_hand"/><origin xyz="0 0 -0.34"/>
+  </joint>
+  <link name="r_hand">
+    <inertial><mass value="0.4"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><sphere radius="0.05"/></geometry><material name="skin"/></visual>
+    <collision><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
 
   <joint name="l_shoulder_yaw" type="revolute">
@@ -85,8 +92,14 @@
   <link name="l_forearm">
     <inertial><origin xyz="0 0 -0.145"/><mass value="1.5"/><inertia ixx="0.01" iyy="0.01" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="0 0 -0.145"/><geometry><cylinder radius="0.04" length="0.29"/></geometry><material name="skin"/></visual>
-    <visual><origin xyz="0 0 -0.34"/><geometry><sphere radius="0.05"/></geometry><material name="skin"/></visual>
     <collision><origin xyz="0 0 -0.145"/><geometry><cylinder radius="0.04" length="0.29"/></geometry></collision>
-    <collision><origin xyz="0 0 -0.34"/><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
+  <joint name="l_wrist" type="fixed">
+    <parent link="l_forearm"/><child link="l_hand"/><origin xyz="0 0 -0.34"/>
+  </joint>
+  <link name="l_hand">
+    <inertial><mass value="0.4"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><sphere radius="0.05"/></geometry><material name="skin"/></visual>
+    <collision><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
 </robot>

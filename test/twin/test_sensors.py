@@ -17,7 +17,7 @@ def stand(scene, cell, place, target=None):
     x, y, yaw = cell.human.places[place]
     pose = Pose(x, y, yaw)
     if target:
-        pose = Pose(x, y, yaw, reach(pose, np.array(cell.human.reach_targets[target]), cell.human.shoulder_height))
+        pose = Pose(x, y, yaw, reach(cell.human.body, pose, np.array(cell.human.reach_targets[target])))
     scene.set_human("op", JOINTS, pose.joints())
 
 
