@@ -9,6 +9,7 @@ tool chain uses.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,6 +22,14 @@ TOKEN_VARIABLE = "token"
 CONTROLLER_ENABLE = "dpSC"
 
 ActivityTuple = tuple[str, ...]  # one activity per controllable actor
+OCCURRED = ("act", "mit1", "mit2", "mit", "res")  # the phases in which a factor counts as having occurred
+
+
+def phase_in(factor: Factor, phases: Sequence[str]) -> str:
+    """The PRISM condition that ``factor`` is in one of ``phases``."""
+    if len(phases) == 1:
+        return f"{factor.phase}={phases[0]}"
+    return "(" + "|".join(f"{factor.phase}={p}" for p in phases) + ")"
 
 
 def decision_name(factor: Factor, kind: str) -> str:
@@ -59,6 +68,22 @@ class Cell:
         """Activity tuples in which ``factor`` is relevant: some actor is in a relevant activity."""
         relevant = self.expand_relevance(factor.relevant_in)
         return [t for t in self.activity_tuples() if relevant & set(t)]
+
+    def prevented_terms(self, factor: Factor) -> list[str]:
+        """Conditions under which no other active factor prevents ``factor``."""
+        return [f"({g.phase}!=act)" for g in self.factors if factor.name in g.prevents]
+
+    def detection_terms(self, factor: Factor) -> list[str]:
+        """The controller's detection condition CE_f, as conjuncts: the detector's guard, the factors
+        it requires to have occurred, and no active factor that prevents it.  The generated model
+        and the trace checker both take it from here."""
+        terms = [f"({factor.detector.guard.text})"]
+        terms += [phase_in(self.risk.factor(g), OCCURRED) for g in factor.requires_occ]
+        return terms + self.prevented_terms(factor)
+
+    def truth_terms(self, factor: Factor) -> list[str]:
+        """The ground-truth condition RCE_f, as conjuncts: the factor's guard, not prevented."""
+        return [f"({factor.guard.text})", *self.prevented_terms(factor)]
 
     def decisions(self) -> dict[str, tuple[str, ...]]:
         """Decision parameter -> option ids, in encoding order."""

@@ -33,6 +33,7 @@ from cobot_safety.model.cell import (
     Cell,
     decision_name,
     option_id,
+    phase_in,
 )
 from cobot_safety.model.process import CONTROLLER_TURN, Branch, Command
 from cobot_safety.model.risk import PHASES, Factor, Option
@@ -88,12 +89,6 @@ def _fmt(value: float | int) -> str:
 
 def _conj(*parts: str) -> str:
     return " & ".join(p for p in parts if p)
-
-
-def _phase_in(factor: Factor, phases: Sequence[str]) -> str:
-    if len(phases) == 1:
-        return f"{factor.phase}={phases[0]}"
-    return "(" + "|".join(f"{factor.phase}={p}" for p in phases) + ")"
 
 
 def _assign(pairs: Iterable[tuple[str, str]]) -> str:
@@ -246,13 +241,10 @@ class Generator:
             w.line(f"formula {name} = {r.predicates[name].text};")
         w.comment("critical events: CE detected (sensor), RCE ground truth")
         for f in self.factors:
-            ce = [f"({f.detector.guard.text})"]
-            ce += [_phase_in(self.risk.factor(g), ("act", "mit1", "mit2", "mit", "res")) for g in f.requires_occ]
-            prevented = [f"({g.phase}!=act)" for g in self.factors if f.name in g.prevents]
             mce = [f"{g.phase}!=mit" for g in self.factors if f.name in g.mit_prevents_mit]
-            w.line(f"formula CE_{f.name} = {_conj(*ce, *prevented)};")
+            w.line(f"formula CE_{f.name} = {_conj(*self.cell.detection_terms(f))};")
             w.line(f"formula MCE_{f.name} = {_conj(*mce) or 'true'};")
-            w.line(f"formula RCE_{f.name} = {_conj(f'({f.guard.text})', *prevented)};")
+            w.line(f"formula RCE_{f.name} = {_conj(*self.cell.truth_terms(f))};")
         names = [f.name for f in self.factors]
         w.line("formula OCE = " + " | ".join(f"RCE_{n}" for n in names) + ";")
         w.line("formula RCE = " + " | ".join(f"CE_{n}" for n in names) + ";")
@@ -386,7 +378,7 @@ class Generator:
         w.comment("endangerments: detection of a critical event")
         for f in f_all:
             for t in self.cell.tuples_for(f):
-                guard = _conj("OK_S", "!" + _phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), f"CE_{f.name}")
+                guard = _conj("OK_S", "!" + phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), f"CE_{f.name}")
                 ctl(f"si_{f.name}act", guard, f"({f.phase}'=act)")
 
         w.comment("mitigation, step 1: switch the safety mode (Eq. 1)")
@@ -457,7 +449,7 @@ class Generator:
                 continue
             for rs in self._risk_states(f):
                 present = [g for g, grp in rs if grp != ("inact",)]
-                rs_guard = [_phase_in(g, grp) for g, grp in rs]
+                rs_guard = [phase_in(g, grp) for g, grp in rs]
                 for o in f.resumptions:
                     if not o.event:
                         continue
@@ -483,7 +475,7 @@ class Generator:
         for f in f_all:
             for rs in self._risk_states(f):
                 present = [g for g, grp in rs if grp != ("inact",)]
-                rs_guard = [_phase_in(g, grp) for g, grp in rs]
+                rs_guard = [phase_in(g, grp) for g, grp in rs]
                 for o in f.resumptions:
                     for mode in self.risk.safety_modes:
                         own = o.target.safety_mode or mode
