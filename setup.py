@@ -66,6 +66,7 @@ setup(
             "cobot-safety-controller = cobot_safety.controller.node:main",
             "cobot-process-controller = cobot_twin.nodes.process_node:main",
             "cobot-snooper = cobot_safety.snooper:main",
+            "cobot-verify = cobot_safety.verify.__main__:main",
         ],
     },
 )

@@ -62,6 +62,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fault", action="append", default=[], metavar="kill:NODE@T|silence:NODE@T",
                    help="inject a fault at sim time T (for tests)")
     p.add_argument("--discovery-timeout", type=float, default=30.0)
+    p.add_argument("--verify", action="store_true",
+                   help="check the bag against the runtime properties and add the verdicts to the summary")
+    p.add_argument("--props", type=Path, default=None,
+                   help="the properties file for --verify (default config/properties/runtime.yaml; implies --verify)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.add_argument("--keep-summaries", type=Path, default=None, metavar="DIR",
                    help="keep every node's own summary (JSON) in this folder")
@@ -107,7 +111,13 @@ def _options(args: argparse.Namespace) -> tuple[GraphOptions, dict[str, Any]]:
         controller=controller, constants=constants, bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without), silence=silence, meta=meta,
         process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
-    return opts, {"topics": topics, "scenario": scenario, "faults": faults}
+    recorded = topics.remapped(args.remap)  # the names the bag holds
+    checker = None
+    if args.verify or args.props:
+        from cobot_safety.verify.run import make_setup
+
+        checker = make_setup(args.props, recorded)
+    return opts, {"topics": recorded, "scenario": scenario, "faults": faults, "verify": checker}
 
 
 def _read(path: Path) -> dict[str, Any] | None:
@@ -191,6 +201,7 @@ def _report(args: argparse.Namespace, opts: GraphOptions, nodes: list[Node], sum
     data.update(sim_seconds=sim, wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
                 real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),
                 killed=outcome["killed"])
+    report: list[str] = []
     if snooper.get("complete") and bag_path.exists():
         summary = read_bag(bag_path, extra["topics"])
         data.update(accidents=summary.accidents, factors={k: v.to_json() for k, v in sorted(summary.factors.items())},
@@ -199,17 +210,31 @@ def _report(args: argparse.Namespace, opts: GraphOptions, nodes: list[Node], sum
                     phase_changes=[list(c) for c in summary.phase_changes])
         published = snooper.get("published", {})
         data["lost"] = {t: n - summary.recorded.get(t, 0) for t, n in published.items() if summary.recorded.get(t, 0) != n}
+        if extra["verify"] is not None:
+            data["verification"], report = _verify(bag_path, extra["verify"])
     else:
         data.update(accidents=None, factors=None, cycle_completed=False, recorded=snooper.get("recorded", {}),
                     lost={"bag": "incomplete: the snooper did not finish"})
-    ok = data["ok"] and not data["lost"]
+    ok = data["ok"] and not data["lost"] and data.get("verification", {}).get("verdict", "PASS") == "PASS"
     if args.json:
         print(json.dumps(data, sort_keys=True))
     else:
-        print("\n".join(_lines(data)))
+        print("\n".join(_lines(data) + ["  " + line for line in report]))
     if not outcome["ok"]:
         return int(outcome["exit_code"]) or EXIT_FAILED
     return 0 if ok else EXIT_FAILED
+
+
+def _verify(bag: Path, checker: Any) -> tuple[dict[str, Any], list[str]]:
+    """The verdicts on the bag just recorded, and their report (the properties that did not pass)."""
+    from cobot_safety.verify.run import lines, verify
+    from cobot_safety.verify.trace import BadBag
+
+    try:
+        result = verify(bag, checker)
+    except BadBag as exc:
+        return {"verdict": "BAD INPUT", "error": str(exc)}, [f"verification: error: {exc}"]
+    return result.to_json(), lines(result, title="verification", passes=False)
 
 
 def _shown(controller: str) -> str:

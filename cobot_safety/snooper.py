@@ -41,8 +41,12 @@ class SnooperNode(LockstepNode):
         self.final_path = Path(args.bag)
         if self.final_path.exists():
             raise FileExistsError(f"--bag: expected a path that does not exist yet, found {self.final_path}")
-        self.partial = self.final_path.with_name(self.final_path.name + ".partial")
-        shutil.rmtree(self.partial, ignore_errors=True)
+        # written inside a holding folder, under its final name (rosbags names the
+        # storage file after the bag folder), and moved out when complete
+        self.holding = self.final_path.with_name(self.final_path.name + ".partial")
+        shutil.rmtree(self.holding, ignore_errors=True)
+        self.holding.mkdir(parents=True)
+        self.partial = self.holding / self.final_path.name
         plugin = StoragePlugin.MCAP if args.storage == "mcap" else StoragePlugin.SQLITE3
         self.writer = Writer(self.partial, version=9, storage_plugin=plugin)
         for item in args.meta or []:
@@ -134,6 +138,7 @@ class SnooperNode(LockstepNode):
         self.closed = True
         self.writer.close()
         self.partial.rename(self.final_path)
+        self.holding.rmdir()
 
     def lost(self) -> dict[str, int]:
         return {t: n - self.recorded.get(t, 0) for t, n in self.expected.items() if self.recorded.get(t, 0) < n}

@@ -8,7 +8,7 @@ and not the other is a load error, not a silent dead topic.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from cobot_safety.model.cell import Cell
@@ -66,6 +66,11 @@ class Topic:
     def message(self) -> str:
         return self.type.rsplit("/", 1)[-1]
 
+    @property
+    def absolute(self) -> str:
+        """The fully qualified name, as a bag records it (the graph runs in the root namespace)."""
+        return absolute_name(self.name)
+
 
 @dataclass(frozen=True)
 class InterfaceMap:
@@ -77,6 +82,22 @@ class InterfaceMap:
 
     def by_name(self) -> dict[str, Topic]:
         return {t.name: t for t in self.topics.values()}
+
+    def remapped(self, remaps: list[str]) -> InterfaceMap:
+        """The map as nodes see it under ROS topic remaps ``from:=to`` (the graph runs in the root namespace)."""
+        rules: dict[str, str] = {}
+        for rule in remaps:
+            source, sep, target = rule.partition(":=")
+            if not sep or not source or not target:
+                raise ValueError(f"--remap: expected FROM:=TO, found {rule!r}")
+            if not source.startswith("__"):  # __node, __ns: not topics
+                rules[absolute_name(source)] = absolute_name(target)
+        topics = {k: replace(t, name=rules.get(t.absolute, t.name)) for k, t in self.topics.items()}
+        return InterfaceMap(self.file, topics)
+
+
+def absolute_name(name: str) -> str:
+    return "/" + name.lstrip("/")
 
 
 def _topic(key: str, src: Src) -> Topic:

@@ -47,10 +47,10 @@ def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
     from rosbags.rosbag2 import Reader
 
     store = typestore()
-    risk_topic = "/" + topics[Device.RISK_STATE].name.lstrip("/")
-    accident_topic = "/" + topics[Device.ACCIDENTS].name.lstrip("/")
-    mode_topic = "/" + topics[Channel.MODE_STATUS].name.lstrip("/")
-    process_topic = "/" + topics[Device.PROCESS_STATUS].name.lstrip("/")
+    risk_topic = topics[Device.RISK_STATE].absolute
+    accident_topic = topics[Device.ACCIDENTS].absolute
+    mode_topic = topics[Channel.MODE_STATUS].absolute
+    process_topic = topics[Device.PROCESS_STATUS].absolute
     wanted = {risk_topic, accident_topic, mode_topic, process_topic, "/clock"}
     recorded: Counter[str] = Counter()
     last_phases: dict[str, int] = {}

@@ -29,3 +29,16 @@ def test_an_existing_bag_is_never_overwritten(ros_child_env, tmp_path: Path) -> 
 def test_bad_waits_are_refused(ros_child_env, tmp_path: Path) -> None:
     done, _ = run_graph("--waits", "1,2", "--bag", str(tmp_path / "bag"), env=ros_child_env)
     assert done.returncode == 2 and "--waits: expected 4 values (enter_workbench, at_workbench, enter_cell, at_welder)" in done.stderr
+
+
+def test_a_bad_properties_file_is_refused_before_the_run(ros_child_env, tmp_path: Path) -> None:
+    props = tmp_path / "props.yaml"
+    props.write_text("format: cobot-runtime-properties\nversion: 1\nproperties:\n  - name: p\n    formula: \"G(nope)\"\n")
+    done, summary = run_graph("--props", str(props), "--bag", str(tmp_path / "bag"), env=ros_child_env)
+    assert done.returncode == 2 and summary is None and not (tmp_path / "bag").exists()
+    assert f"{props}:5: properties[0].formula: expected signals" in done.stderr and "unknown signal nope" in done.stderr
+
+
+def test_a_bad_remap_is_refused(ros_child_env, tmp_path: Path) -> None:
+    done, _ = run_graph("--remap", "scan", "--bag", str(tmp_path / "bag"), env=ros_child_env)
+    assert done.returncode == 2 and "--remap: expected FROM:=TO, found 'scan'" in done.stderr

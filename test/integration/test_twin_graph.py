@@ -6,6 +6,7 @@ process) is the one `make run` makes; the other tests vary one thing each.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -19,7 +20,7 @@ FACTORS = ("HC", "HRW", "HS")
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory, ros_child_env_module, ros_domain_module):
     bag = tmp_path_factory.mktemp("default") / "bag"
-    done, summary = run_graph("--bag", str(bag), "--domain-id", str(ros_domain_module), env=ros_child_env_module)
+    done, summary = run_graph("--verify", "--bag", str(bag), "--domain-id", str(ros_domain_module), env=ros_child_env_module)
     assert done.returncode == 0, done.stdout + done.stderr[-4000:]
     assert summary is not None
     return bag, summary, done.stderr
@@ -31,6 +32,18 @@ def test_use_case_u_handles_every_factor_without_accident(default_run) -> None:
     for name in FACTORS:
         outcome = s["factors"][name]
         assert outcome["activated"] >= 1 and outcome["mitigated"] >= 1 and outcome["resumed"] >= 1, (name, outcome)
+
+
+def test_the_default_run_passes_every_runtime_property(default_run) -> None:
+    import subprocess
+    import sys
+
+    bag, s, _ = default_run
+    assert s["verification"]["verdict"] == "PASS", [p for p in s["verification"]["properties"] if p["verdict"] != "PASS"]
+    done = subprocess.run([sys.executable, "-m", "cobot_safety.verify", "--json", str(bag)], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert json.loads(done.stdout)["properties"] == s["verification"]["properties"]
 
 
 def test_every_node_has_its_own_process(default_run) -> None:
@@ -90,11 +103,16 @@ def test_composed_and_separate_runs_record_the_same_messages(default_run, tmp_pa
 
 
 def test_without_a_controller_the_operator_is_hurt(tmp_path, ros_child_env, ros_domain) -> None:
-    done, s = run_graph("--compose", "--controller", "none", "--bag", str(tmp_path / "bag"), "--domain-id",
+    done, s = run_graph("--compose", "--controller", "none", "--verify", "--bag", str(tmp_path / "bag"), "--domain-id",
                         str(ros_domain), env=ros_child_env)
-    assert done.returncode == 0, done.stderr[-3000:]
+    assert done.returncode == 1, done.stderr[-3000:]  # the run went fine, the verification failed
     assert {a["kind"] for a in s["accidents"]} >= {"WS"}
     assert all(v == {"activated": 0, "mitigated": 0, "resumed": 0} for v in s["factors"].values())
+    failed = {p["name"]: p for p in s["verification"]["properties"] if p["verdict"] == "FAIL"}
+    first_accident = min(a["time"] for a in s["accidents"])
+    assert failed["no_accident"]["first_violation"] == pytest.approx(first_accident, abs=1e-3)
+    detected = [p for name, p in failed.items() if name.endswith("_detected")]
+    assert detected and all(p["factor"] in FACTORS and p["first_violation"] > 0 for p in detected)
 
 
 def test_always_stop_is_safe_and_slower(default_run, tmp_path, ros_child_env, ros_domain) -> None:
@@ -142,10 +160,14 @@ def test_a_replayed_laser_gives_the_same_decisions(default_run, tmp_path, ros_ch
 
 
 def test_a_topic_can_be_remapped_for_every_node(tmp_path, ros_child_env, ros_domain) -> None:
-    done, s = run_graph("--compose", "--remap", "scan:=front/scan", "--storage", "sqlite3", "--bag", str(tmp_path / "bag"),
-                        "--domain-id", str(ros_domain), env=ros_child_env)
-    assert done.returncode == 0, done.stderr[-3000:]
+    """The summary and the verification read the bag under the remapped names."""
+    done, s = run_graph("--compose", "--remap", "scan:=front/scan", "--remap", "robot/status:=ur/status", "--verify",
+                        "--storage", "sqlite3", "--bag", str(tmp_path / "bag"), "--domain-id", str(ros_domain),
+                        env=ros_child_env)
+    assert done.returncode == 0, done.stdout + done.stderr[-3000:]
     assert "/front/scan" in s["recorded"] and "/scan" not in s["recorded"] and s["cycle_completed"]
+    assert "/ur/status" in s["recorded"] and "/robot/status" not in s["recorded"]
+    assert s["verification"]["verdict"] == "PASS"
     assert next((tmp_path / "bag").glob("*.db3")).stat().st_size > 0
 
 
