@@ -109,7 +109,7 @@ test: setup
 	$(VENV_PY) -m pytest test
 
 run: setup
-	$(VENV_PY) -m cobot_safety.run_graph $(ARGS)
+	$(VENV_PY) -m cobot_safety.run_graph --verify $(ARGS)
 
 lint: setup
 	$(VENV)/bin/ruff check .

@@ -16,6 +16,7 @@ from pathlib import Path
 
 BOOTSTRAP_MARKER = "_ROS_WHEELS_BOOTSTRAP_COMPLETE"
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
+DDS_PROFILES = "FASTRTPS_DEFAULT_PROFILES_FILE"
 
 
 def runs_in_this_prefix(executable: str) -> bool:
@@ -33,12 +34,17 @@ def runs_in_this_prefix(executable: str) -> bool:
 
 
 def ros_isolation(domain_id: int, base: Mapping[str, str]) -> dict[str, str]:
-    """The variables that put a process on our domain, and keep discovery on
-    this host unless the user chose otherwise (multicast to the LAN is neither
-    needed nor polite for a simulation)."""
+    """The variables that put a process on our domain, keep discovery on this
+    host unless the user chose otherwise (multicast to the LAN is neither
+    needed nor polite for a simulation), and give its DDS participant the
+    short lease of config/dds/fastdds.xml, so a killed node leaves the graph
+    in 2 s rather than 20 (unless the user has a profile of their own)."""
+    from cobot_safety.paths import config_file
+
     return {
         "ROS_DOMAIN_ID": str(domain_id),
         DISCOVERY_RANGE: base.get(DISCOVERY_RANGE, "LOCALHOST"),
+        DDS_PROFILES: base.get(DDS_PROFILES, str(config_file("dds", "fastdds.xml"))),
     }
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -66,6 +67,16 @@ def test_children_of_another_interpreter_lose_the_bootstrap_marker() -> None:
 def test_user_discovery_range_is_kept() -> None:
     env = child_environment(sys.executable, 3, base={"ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET"})
     assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SUBNET"
+
+
+def test_children_get_the_short_dds_lease_unless_the_user_has_a_profile() -> None:
+    import xml.etree.ElementTree as ET
+
+    profile = Path(child_environment(sys.executable, 3, base={})["FASTRTPS_DEFAULT_PROFILES_FILE"])
+    lease = next(e for e in ET.parse(profile).iter() if e.tag.endswith("leaseDuration"))
+    assert [c.text for c in lease] == ["2", "0"]
+    mine = child_environment(sys.executable, 3, base={"FASTRTPS_DEFAULT_PROFILES_FILE": "/etc/my.xml"})
+    assert mine["FASTRTPS_DEFAULT_PROFILES_FILE"] == "/etc/my.xml"
 
 
 @pytest.mark.parametrize("field", ["discovery_timeout_s", "sigint_timeout_s", "sigterm_timeout_s"])
