@@ -72,10 +72,10 @@ def _message(store: Any, msgtype: str, t: float, **values: Any) -> Any:
 
 
 class _Events:
-    def __init__(self) -> None:
+    def __init__(self, interface: Path | None) -> None:
         folder = config_dir()
         self.cell = load_cell(folder / "workcell" / "risk-model.yaml")
-        self.topics = load_interface(folder / "interface.yaml", self.cell)
+        self.topics = load_interface(interface or folder / "interface.yaml", self.cell)
         self.bindings = bind(self.cell)
         self.store = typestore()
         self.events: list[tuple[float, str, Any]] = []  # (time, interface key, message)
@@ -108,8 +108,8 @@ class _Events:
         self.add(t, Device.OPERATOR_REGION, body_id="operator", region=int(region), entered=True)
 
 
-def events(story: Story) -> _Events:
-    ev = _Events()
+def events(story: Story, interface: Path | None = None) -> _Events:
+    ev = _Events(interface)
     for var, value in (("ract", "exchWrkp"), ("rloc", "sharedTbl"), ("wact", "idle"), ("safmod", "normal"),
                        ("notif", "ok"), ("notif_leaveWrkb", 0)):
         ev.status(0.0, var, value)
@@ -150,11 +150,12 @@ def events(story: Story) -> _Events:
     return ev
 
 
-def write(path: Path, story: Story, storage: str = "mcap") -> Path:
-    """Write the story's bag at ``path``; every topic of the interface gets a connection, as the snooper makes."""
+def write(path: Path, story: Story, storage: str = "mcap", interface: Path | None = None) -> Path:
+    """Write the story's bag at ``path`` with the topics of ``interface`` (default config/interface.yaml);
+    every topic gets a connection, as the snooper makes."""
     from rosbags.rosbag2 import StoragePlugin, Writer
 
-    ev = events(story)
+    ev = events(story, interface)
     plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
     with Writer(path, version=9, storage_plugin=plugin) as writer:
         connections = {key: writer.add_connection(topic.absolute, topic.type, typestore=ev.store)

@@ -139,3 +139,15 @@ def test_a_bad_properties_file_is_one_error_before_any_bag(tmp_path, story_bag, 
 def test_jobs_must_be_positive(story_bag, capsys) -> None:
     code, _, err = run(capsys, "--jobs", "0", story_bag())
     assert code == 2 and "--jobs: expected at least 1, found 0" in err
+
+
+def test_a_bag_of_another_cell_is_read_with_its_interface_file(tmp_path, capsys) -> None:
+    from cobot_safety.paths import config_file
+
+    interface = tmp_path / "interface.yaml"
+    interface.write_text(config_file("interface.yaml").read_text().replace("{topic: robot/status,", "{topic: ur/status,"))
+    bag = write(tmp_path / "bag", Story(), interface=interface)
+    code, _, err = run(capsys, bag)
+    assert code == 2 and "lacks ract (the bag has no topic /robot/status)" in err
+    code, out, _ = run(capsys, "--interface", interface, bag)
+    assert code == 0 and ": PASS (" in out
