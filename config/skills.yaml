@@ -14,6 +14,11 @@ actions:
   rw_weldStep: {welder: welding}
   rw_leaveWelder: {welder: idle, robot: exchWrkp, path: [weld_approach, home]}
 
+# The welder is off when the cell starts, as in the process model; the cycle's
+# start (the model's h_start) switches it on, once the sensors have come up
+# (the range classifier learns the empty cell in its first scans).
+switch_on: {welder: idle, after: 0.5}
+
 # The action the model takes when nothing else is enabled: nothing to do.
 idle_action: wc_idle
 

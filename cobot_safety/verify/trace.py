@@ -56,13 +56,16 @@ class Trace:
     accidents: list[dict[str, Any]] = field(default_factory=list)
     topics: dict[str, int] = field(default_factory=dict)  # topic -> messages in the bag
     absent: dict[str, str] = field(default_factory=dict)  # variable -> the topic it comes from, which the bag lacks
+    reported: dict[str, float] = field(default_factory=dict)  # variable -> its first message (before: the model's initial value)
 
 
 class _Recorder:
     def __init__(self, initial: dict[str, int]) -> None:
         self.values: dict[str, list[tuple[float, int]]] = {k: [(0.0, int(v))] for k, v in initial.items()}
+        self.reported: dict[str, float] = {}  # variable -> when a message first said its value
 
     def set(self, var: str, t: float, value: int) -> None:
+        self.reported.setdefault(var, t)
         points = self.values.setdefault(var, [(0.0, int(value))])
         last_t, last_v = points[-1]
         if last_v == value:
@@ -166,4 +169,4 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
     absent = {var: topic for var, topic in source.items() if topic not in counts}
     values = {var: points for var, points in rec.values.items() if var not in absent}
     return Trace(str(bag), end, values, {p: r.values.get(REGION, []) for p, r in persons.items()}, reports,
-                 accidents, dict(counts), absent)
+                 accidents, dict(counts), absent, rec.reported)

@@ -45,12 +45,14 @@ class Skills:
     idle_action: str
     assume: dict[str, int]
     resend_after: float
+    switch_on: Activity | None = None  # the welder's activity once the cycle starts (the model's h_start)
+    switch_on_after: float = 0.0  # seconds after power-up: the sensors come up first
 
 
 def load_skills(cell: Cell, geometry: CellConfig, path: Path | None = None) -> Skills:
     path = path or config_file("skills.yaml")
     doc = load_yaml(path)
-    doc.only("format", "version", "actions", "idle_action", "assume", "resend_after")
+    doc.only("format", "version", "actions", "idle_action", "assume", "resend_after", "switch_on")
     if doc["format"].value != "cobot-skills":
         raise doc["format"].fail("'cobot-skills'")
     activities = cell.risk.activity_names
@@ -82,7 +84,18 @@ def load_skills(cell: Cell, geometry: CellConfig, path: Path | None = None) -> S
             raise doc.fail(f"the process model to have the variable {var}", "none")
     if cell.process.enums.get(cell.process.variables[PARTS].enum or "") != PART_VALUES:
         raise doc.fail(f"{PARTS} to take the values {', '.join(PART_VALUES)}", "other values")
-    return Skills(str(path), actions, idle, assume, positive(doc["resend_after"]))
+    switch_on = None
+    if doc.has("switch_on"):
+        item = doc["switch_on"].only("welder", "after")
+        value = item["welder"].name()
+        if value not in activities:
+            raise item["welder"].fail("an activity (" + ", ".join(activities) + ")", repr(value))
+        switch_on = Activity(activities.index(value))
+        after = item["after"].number() if item.has("after") else 0.0
+        if after < 0:
+            raise item["after"].fail("seconds >= 0", repr(after))
+    return Skills(str(path), actions, idle, assume, positive(doc["resend_after"]), switch_on,
+                  after if switch_on is not None else 0.0)
 
 
 @dataclass(frozen=True)
@@ -92,6 +105,8 @@ class ProcessState:
     standstill: float = 0.0
     cycles: int = 0
     final_seen: bool = False
+    switched_on: bool = False
+    time: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -159,12 +174,16 @@ class ProcessController:
             values = _parts(values, place, action)
         robot_changed = any(values.get(k) != before.get(k) for k in (self.robot_var, SAFETY_MODE_VARIABLE))
         standstill = 0.0 if u.robot_moving else s.standstill + dt
+        switched_on, now = s.switched_on, s.time + dt
+        if (not switched_on and self.skills.switch_on is not None and values.get(self.welder_var) == int(Activity.OFF)
+                and now >= self.skills.switch_on_after - 1e-9):
+            out.welder, switched_on = self.skills.switch_on, True
         action = self.enabled(values)
         resend = action is not None and (action != s.action or robot_changed or standstill >= self.skills.resend_after)
         if resend:
             skill = self.skills.actions[action]
             if action != s.action:
-                out.robot, out.welder = skill.robot, skill.welder
+                out.robot, out.welder = skill.robot, skill.welder or out.welder
             if skill.path and u.robot_q is not None:
                 out.goal = self._path(u.robot_q, skill.path)
             standstill = 0.0
@@ -175,7 +194,7 @@ class ProcessController:
             out.cycle_completed = True
         out.status_changed = action != s.action or out.cycle_completed
         return replace(s, values=tuple(sorted(values.items())), action=action, standstill=standstill, cycles=cycles,
-                       final_seen=final), out
+                       final_seen=final, switched_on=switched_on, time=now), out
 
     def _path(self, q: tuple[float, ...], poses: tuple[str, ...]) -> tuple[tuple[tuple[float, ...], ...], tuple[float, ...]]:
         """A trajectory through the poses, each segment timed by its largest joint motion at full speed."""

@@ -35,7 +35,9 @@ class WelderNode(LockstepNode):
         self.setup = setup = Setup.of(args)
         self.safety_requester = args.safety_requester
         self.core = WelderTwin(setup.geometry, setup.twin, Scene(setup.geometry, robot=False))
-        self.state = WelderState()
+        # the process model's initial activity of the welder (off: the cycle's start switches it on)
+        welder = setup.cell.controllable[1]
+        self.state = WelderState(activity=Activity(setup.cell.risk.activity_names.index(welder.initial_activity)))
         self.rng = node_rng(args.seed, self.get_name())
         t = setup.topic
         self.status = self.publisher(ActivityStatus, t(Channel.WELDER_STATUS))

@@ -42,8 +42,8 @@ properties:
     formula: "G(~hrw_mishap)"
   - name: hrw_belief
     factor: HRW
-    description: while HRW truly holds (a person is there and the cell works), the controller's HRW is not inactive after d
-    formula: "G(hrw_true -> F[0,{d}](~hrw_inactive))"
+    description: when HRW truly holds for d (a person is there and the cell works), the controller's HRW was not inactive within that d
+    formula: "G((G[0,{d}](hrw_true)) -> F[0,{d}](~hrw_inactive))"
 
   # ---- HS: the operator in the safeguarded area while the cell works
   - name: hs_detected
@@ -64,8 +64,8 @@ properties:
     formula: "G(~hs_mishap)"
   - name: hs_belief
     factor: HS
-    description: while HS truly holds (a person is there and the cell works), the controller's HS is not inactive after d
-    formula: "G(hs_true -> F[0,{d}](~hs_inactive))"
+    description: when HS truly holds for d (a person is there and the cell works), the controller's HS was not inactive within that d
+    formula: "G((G[0,{d}](hs_true)) -> F[0,{d}](~hs_inactive))"
 
   # ---- HC: the operator close to the welder while it welds
   - name: hc_detected
@@ -86,8 +86,8 @@ properties:
     formula: "G(~hc_mishap)"
   - name: hc_belief
     factor: HC
-    description: while HC truly holds (a person is there and the cell works), the controller's HC is not inactive after d
-    formula: "G(hc_true -> F[0,{d}](~hc_inactive))"
+    description: when HC truly holds for d (a person is there and the cell works), the controller's HC was not inactive within that d
+    formula: "G((G[0,{d}](hc_true)) -> F[0,{d}](~hc_inactive))"
 
   # ---- the cell
   - name: no_accident

@@ -62,3 +62,17 @@ def test_a_stalled_motion_is_sent_again(process, cell_config, rng) -> None:
         s, out = process.step(s, ProcessInputs(robot_q=q, robot_moving=False), 0.1, rng)
         resent += out.goal is not None
     assert resent == 1
+
+
+
+def test_the_welder_is_switched_on_once_the_sensors_are_up(process, rng) -> None:
+    """The process model starts with the welder off; the cycle's start (h_start) switches it on."""
+    s = process.initial(model_initial(process.cell))
+    assert process.skills.switch_on == Activity.IDLE and process.skills.switch_on_after > 0
+    asked = []
+    for _ in range(10):
+        s, out = process.step(s, ProcessInputs(welder_activity=Activity.OFF), 0.1, rng)
+        asked.append(out.welder)
+    first = next(i for i, a in enumerate(asked) if a is not None)
+    assert asked[first] == Activity.IDLE and (first + 1) * 0.1 >= process.skills.switch_on_after - 1e-9
+    assert asked.count(Activity.IDLE) == 1

@@ -1,0 +1,136 @@
+"""The campaign's report: one self-contained HTML file (styles inline, images embedded).
+
+Failed tests come first, with the property, the time and where everybody was;
+then the coverage matrices with the combinations no test showed; then every
+test with its timeline and snapshots.
+"""
+
+from __future__ import annotations
+
+import base64
+from collections.abc import Sequence
+from html import escape
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.campaign.coverage import Cover, Coverage, names
+from cobot_safety.campaign.store import test_folder
+from cobot_safety.campaign.timeline import png
+from cobot_safety.model.cell import Cell
+
+STYLE = """
+body{font-family:sans-serif;margin:1.5em;max-width:1100px;color:#222}
+table{border-collapse:collapse;margin:.4em 0 1em}td,th{border:1px solid #bbb;padding:2px 6px;font-size:13px}
+th{background:#eee}.ok{background:#cfc}.miss{background:#f99}.na{background:#eee;color:#999}.odd{background:#fc6}
+.failed{color:#b00;font-weight:bold}.passed{color:#070}.error{color:#a50;font-weight:bold}
+code{font-size:12px;background:#f4f4f4;padding:1px 3px}img{max-width:100%}
+.test{border-top:1px solid #ccc;padding:.4em 0}.snap{max-width:320px;margin:2px}
+"""
+
+
+def _cell_class(cover: Cover, values: tuple[int, ...]) -> tuple[str, str]:
+    tests = cover.hits.get(values, [])
+    if values in cover.reachable:
+        return ("ok", f"{len(tests)}") if tests else ("miss", "missed")
+    return ("odd", f"{len(tests)}, not in the model") if tests else ("na", "—")
+
+
+def _matrix(cover: Cover, cell: Cell) -> str:
+    domain = cell.variable_values()
+    seen = cover.reachable | set(cover.hits)
+    if len(cover.combo) == 1:
+        (var,) = cover.combo
+        values = sorted({v[0] for v in seen})
+        head = "".join(f"<th>{escape(names(cell, cover.combo, (x,))[0])}</th>" for x in values)
+        row = "".join('<td class="{0}">{1}</td>'.format(*_cell_class(cover, (x,))) for x in values)
+        return f"<table><tr><th>{escape(var)}</th>{head}</tr><tr><td>tests</td>{row}</tr></table>"
+    a, b = cover.combo
+    rows = sorted({v[0] for v in seen})
+    cols = sorted({v[1] for v in seen})
+    label = {a: domain.get(a), b: domain.get(b)}
+
+    def name(var: str, x: int) -> str:
+        return escape(label[var][x] if label[var] else str(x))
+
+    out = [f"<table><tr><th>{escape(a)} \\ {escape(b)}</th>" + "".join(f"<th>{name(b, c)}</th>" for c in cols) + "</tr>"]
+    for r in rows:
+        cells = "".join('<td class="{0}">{1}</td>'.format(*_cell_class(cover, (r, c))) for c in cols)
+        out.append(f"<tr><th>{name(a, r)}</th>{cells}</tr>")
+    return "".join(out) + "</table>"
+
+
+def _missing_list(cover: Cover, cell: Cell) -> str:
+    if not cover.missing:
+        return ""
+    items = ", ".join("(" + ", ".join(names(cell, cover.combo, v)) + ")" for v in sorted(cover.missing))
+    return f"<p class='failed'>Not shown by any test: {escape(items)}</p>"
+
+
+def _coverage(coverage: Coverage, cell: Cell, reachable_from: str) -> str:
+    covered, total = coverage.situation_totals()
+    p_covered, p_total = coverage.phase_totals()
+    out = [f"<h2>Coverage</h2><p>Situations: <b>{covered} of {total}</b> reachable combinations shown; phases: "
+           f"<b>{p_covered} of {p_total}</b>. Reachable: the model of {escape(reachable_from)}, as Storm builds it, "
+           "up to a mishap or the end of the cycle. A cell gives the number of tests that showed the combination; "
+           "<span class='miss'>missed</span> is reachable and never shown; — is not reachable.</p>"]
+    for group, covers in coverage.situations:
+        out.append(f"<h3>{escape(group)}</h3>")
+        for cover in covers:
+            out.append(f"<h4>{escape(', '.join(cover.combo))}</h4>{_matrix(cover, cell)}{_missing_list(cover, cell)}")
+    out.append("<h3>Phases of every factor (the mishap phase is a failure, not a situation)</h3>")
+    for cover in coverage.phases:
+        out.append(f"{_matrix(cover, cell)}{_missing_list(cover, cell)}")
+    return "".join(out)
+
+
+def _failures(results: Sequence[dict[str, Any]]) -> str:
+    bad = [r for r in results if r["status"] != "passed"]
+    if not bad:
+        return "<h2>Failed tests</h2><p class='passed'>None: every test passed every property.</p>"
+    rows = []
+    for r in bad:
+        if r["status"] == "error":
+            rows.append(f"<tr><td>{r['test']}</td><td class='error'>error</td><td colspan=3><pre>{escape(r['error'] or '')}"
+                        f"</pre></td><td><code>{escape(r['rerun'])}</code></td></tr>")
+            continue
+        for f in r["failures"]:
+            time = "" if f["time"] is None else f"{f['time']:.2f} s"
+            factor = f" [{escape(f['factor'])}]" if f.get("factor") else ""
+            rows.append(f"<tr><td><a href='#test{r['test']}'>{r['test']}</a></td><td class='failed'>{escape(f['verdict'])}</td>"
+                        f"<td>{escape(f['property'])}{factor}</td><td>{time}</td><td>{escape(f['situation'])}</td>"
+                        f"<td><code>{escape(r['rerun'])}</code></td></tr>")
+    return ("<h2>Failed tests</h2><table><tr><th>test</th><th>verdict</th><th>property</th><th>first violation</th>"
+            "<th>who was where, what the machines did</th><th>run it again</th></tr>" + "".join(rows) + "</table>")
+
+
+def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
+    waits = ", ".join(f"{k} {v:g} s" for k, v in r["waits"].items())
+    s = r.get("summary") or {}
+    cycle = f"cycle at {s['cycle_time']:.1f} s" if s.get("cycle_time") else "cycle not completed"
+    accidents = len(s.get("accidents") or [])
+    head = (f"<div class='test' id='test{r['test']}'><b>Test {r['test']}</b> <span class='{r['status']}'>{r['status']}</span>"
+            f" — seed {r['seed']}; waits {escape(waits)}; {cycle}; {accidents} accident(s); "
+            f"<code>{escape(r['command'])}</code>")
+    body = ""
+    if r.get("timeline"):
+        label = f"test {r['test']}"
+        body += f"<br><img alt='timeline of {label}' src='data:image/png;base64,{png(r['timeline'], cell, label)}'>"
+    for name in r.get("snapshots", []):
+        data = base64.b64encode((folder / name).read_bytes()).decode("ascii")
+        body += f"<img class='snap' alt='{escape(name)}' title='{escape(name)}' src='data:image/png;base64,{data}'>"
+    return head + body + "</div>"
+
+
+def write_report(path: Path, title: str, parameters: dict[str, str], results: Sequence[dict[str, Any]],
+                 coverage: Coverage, cell: Cell, reachable_from: str, extra: str = "") -> None:
+    results = sorted(results, key=lambda r: (r["status"] == "passed", r["test"]))
+    passed = sum(r["status"] == "passed" for r in results)
+    params = "".join(f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in parameters.items())
+    tests = "".join(_test(r, cell, test_folder(path.parent, r["test"]) / "snapshots") for r in results)
+    html = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title)}</title><style>{STYLE}</style>"
+            f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
+            f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"
+            f"{_failures(results)}{_coverage(coverage, cell, reachable_from)}<h2>Tests</h2>{tests}</body></html>")
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(html)
+    tmp.replace(path)

@@ -1,0 +1,210 @@
+"""Run a campaign's tests: each a whole run_graph run with --verify, in parallel, then read back.
+
+A test is a child process (``python -m cobot_safety.run_graph --json --verify``)
+with its own seed and its own leased ROS_DOMAIN_ID, writing its bag into the
+test's folder.  The child dies with the campaign (PR_SET_PDEATHSIG), so an
+interrupted campaign leaves no run behind to write into a folder that the
+restart clears.  After the run, the bag is read once more here: what the
+test showed (coverage), its timeline, and where everybody was at each
+failure.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import shlex
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.campaign.coverage import Combo, shown
+from cobot_safety.campaign.store import RESULT, Plan, test_folder, write_json
+from cobot_safety.campaign.vectors import TestVector
+from cobot_safety.model.cell import Cell
+from cobot_safety.verify.trace import Trace
+
+PR_SET_PDEATHSIG = 1
+RUN_TIMEOUT_S = 900.0
+SUMMARY_KEYS = ("accidents", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
+                "wall_seconds", "run_wall_seconds", "real_time_factor", "lost", "dropped", "reason", "ok")
+
+
+def combo_key(combo: Combo) -> str:
+    return ",".join(combo)
+
+
+def run_command(plan: Plan, vector: TestVector, folder: Path) -> list[str]:
+    args = ["-m", "cobot_safety.run_graph", "--json", "--verify", "--scenario", plan.scenario,
+            "--waits", ",".join(f"{w:g}" for w in vector.waits), "--seed", str(vector.seed), "--bag", str(folder / "bag")]
+    if plan.controller != "default":
+        args += ["--controller", plan.controller]
+    if plan.compose:
+        args.append("--compose")
+    if plan.snapshots:
+        args += ["--snapshots", str(folder / "snapshots")]
+    return [sys.executable, *args]
+
+
+def _die_with_parent() -> None:
+    ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
+class Children:
+    """The running tests' processes, so that an interrupted campaign stops them and records nothing."""
+
+    def __init__(self) -> None:
+        self.stopping = threading.Event()
+        self._lock = threading.Lock()
+        self._running: set[subprocess.Popen[str]] = set()
+
+    def run(self, command: list[str], log: Path) -> tuple[int, str] | None:
+        """(exit code, stdout), or None when the campaign is stopping."""
+        with open(log, "w") as err:
+            child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=err, text=True, preexec_fn=_die_with_parent)
+            with self._lock:
+                self._running.add(child)
+            try:
+                stdout, _ = child.communicate(timeout=RUN_TIMEOUT_S)
+            except subprocess.TimeoutExpired:
+                child.kill()
+                stdout, _ = child.communicate()
+                stdout += "\n"  # no summary: the test records an error
+            finally:
+                with self._lock:
+                    self._running.discard(child)
+        return None if self.stopping.is_set() else (child.returncode, stdout)
+
+    def stop(self) -> None:
+        self.stopping.set()
+        with self._lock:
+            for child in self._running:
+                child.terminate()
+
+
+def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequence[Combo], rerun: str,
+             children: Children) -> dict[str, Any] | None:
+    """Run one test and write its result (the last file of its folder); None if the campaign stopped meanwhile."""
+    folder = test_folder(out, vector.index)
+    folder.mkdir(parents=True, exist_ok=True)
+    command = run_command(plan, vector, folder)
+    started = time.perf_counter()
+    done = children.run(command, folder / "log.txt")
+    if done is None:
+        return None
+    exit_code, stdout = done
+    wall = time.perf_counter() - started
+    result: dict[str, Any] = {
+        "test": vector.index, "vector": asdict(vector), "waits": dict(zip(plan.wait_names, vector.waits, strict=True)),
+        "seed": vector.seed, "command": shlex.join(["python", *command[1:]]), "rerun": rerun, "exit_code": exit_code,
+        "seconds": {"test": round(wall, 3)}, "failures": [], "shown": {}, "error": None}
+    summary = _summary(stdout)
+    if summary is None or "verification" not in summary or summary["verification"].get("verdict") == "BAD INPUT":
+        tail = (folder / "log.txt").read_text()[-1500:]
+        reason = (summary or {}).get("verification", {}).get("error") or f"run_graph exited {exit_code}"
+        result.update(status="error", error=f"{reason}; the end of its log:\n{tail}")
+    else:
+        verification = summary["verification"]
+        result["summary"] = {k: summary.get(k) for k in SUMMARY_KEYS}
+        result["verification"] = verification
+        result["seconds"].update(run=summary.get("run_wall_seconds"), verify=verification.get("seconds"))
+        trace = _trace(folder / "bag")
+        result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
+        result["timeline"] = timeline(trace, cell)
+        result["failures"] = [failure(p, trace, cell) for p in verification["properties"] if p["verdict"] != "PASS"]
+        run_ok = bool(summary.get("ok")) and not summary.get("lost")
+        result["status"] = "passed" if verification["verdict"] == "PASS" and run_ok else "failed"
+        if not run_ok:
+            result["failures"].insert(0, {"property": "the run", "factor": None, "verdict": "FAIL", "time": None,
+                                          "situation": f"{summary.get('reason')}; lost {summary.get('lost')}"})
+    snapshots = folder / "snapshots"
+    result["snapshots"] = sorted(p.name for p in snapshots.glob("*.png")) if snapshots.is_dir() else []
+    write_json(folder / RESULT, result)
+    return result
+
+
+def _summary(stdout: str) -> dict[str, Any] | None:
+    for line in reversed(stdout.strip().splitlines()):
+        try:
+            return json.loads(line)
+        except json.JSONDecodeError:
+            continue
+    return None
+
+
+def _trace(bag: Path) -> Trace:
+    from cobot_safety.verify.run import load, setup
+
+    trace, _ = load(bag, setup())
+    return trace
+
+
+def timeline(trace: Trace, cell: Cell) -> dict[str, Any]:
+    """What the report plots: the phases, the safety mode, the activities and where everybody was."""
+    keep = [f.phase for f in cell.factors] + ["safmod", "ract", "wact", "rloc"]
+    return {"end": trace.end, "values": {v: trace.values[v] for v in keep if v in trace.values},
+            "persons": dict(trace.persons), "accidents": trace.accidents}
+
+
+def _at(points: Sequence[Sequence[float]], t: float) -> int:
+    value = int(points[0][1])
+    for pt, pv in points:
+        if pt <= t + 1e-9:
+            value = int(pv)
+    return value
+
+
+def situation(trace: Trace, cell: Cell, t: float) -> str:
+    """Where everybody was at ``t``, and what the machines did, in the model's value names."""
+    names = cell.variable_values()
+    people = [f"{person} at {names['hloc'][_at(line, t)]}" for person, line in sorted(trace.persons.items())
+              if line and line[0][0] <= t + 1e-9]
+    v = {k: _at(trace.values[k], t) for k in ("ract", "rloc", "wact", "safmod") if k in trace.values}
+    machines = []
+    if "ract" in v:
+        machines.append(f"robot {names['ract'][v['ract']]}" + (f" at {names['rloc'][v['rloc']]}" if "rloc" in v else ""))
+    if "wact" in v:
+        machines.append(f"welder {names['wact'][v['wact']]}")
+    if "safmod" in v:
+        machines.append(f"safety mode {names['safmod'][v['safmod']]}")
+    return "; ".join([", ".join(people) or "nobody in the cell", *machines])
+
+
+def failure(prop: dict[str, Any], trace: Trace, cell: Cell) -> dict[str, Any]:
+    t = prop["first_violation"] if prop["verdict"] == "FAIL" else prop.get("open_since")
+    where = situation(trace, cell, t) if t is not None else ""
+    if prop["verdict"] == "INCONCLUSIVE" and prop.get("obligation"):
+        where = f"{where} ({prop['obligation']})" if where else prop["obligation"]
+    return {"property": prop["name"], "factor": prop["factor"], "verdict": prop["verdict"], "time": t, "situation": where}
+
+
+def run_all(plan: Plan, todo: Sequence[TestVector], out: Path, cell: Cell, combos: Sequence[Combo], jobs: int,
+            rerun: Callable[[int], str], progress: Callable[[dict[str, Any]], None]) -> list[dict[str, Any]]:
+    """Run the tests, ``jobs`` at a time; ``progress`` hears of each result as it comes."""
+    results: list[dict[str, Any]] = []
+    pending = list(todo)
+    children = Children()
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        running: set[Future[dict[str, Any] | None]] = set()
+        try:
+            while pending or running:
+                while pending and len(running) < jobs:
+                    v = pending.pop(0)
+                    running.add(pool.submit(run_test, plan, v, out, cell, combos, rerun(v.index), children))
+                finished, running = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    result = future.result()
+                    if result is not None:
+                        results.append(result)
+                        progress(result)
+        except BaseException:
+            children.stop()
+            raise
+    return results

@@ -1,0 +1,115 @@
+"""A use case's campaign (config/campaigns/<name>.yaml): its scenario, test vectors and situations.
+
+The test vector is the scenario's named waits, drawn uniformly with their sum
+fixed (paper Sec. 6.3: the operator completes the use case in under 20 s),
+each wait optionally bounded.  The situations are the value combinations the
+coverage is measured over: pairs of variables and single variables, in named
+groups (walking to the welder, reaching across the workbench), plus every
+phase of every factor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from cobot_safety.model.cell import Cell
+from cobot_safety.model.source import ModelError, Src, load_yaml, resolve
+
+FORMAT = "cobot-campaign"
+PERSON_REGION = "hloc"  # the process model's operator location; each person of the twin is one
+
+
+@dataclass(frozen=True)
+class Group:
+    name: str
+    combos: tuple[tuple[str, ...], ...]  # the variables of each combination (a pair, or one variable)
+
+
+@dataclass(frozen=True)
+class Campaign:
+    file: str
+    name: str
+    scenario: Path
+    wait_names: tuple[str, ...]  # the scenario's waits, in its order: the vector's order
+    total: float
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    groups: tuple[Group, ...]
+
+    def combos(self) -> list[tuple[str, ...]]:
+        return list(dict.fromkeys(c for g in self.groups for c in g.combos))
+
+
+def campaign_path(name_or_file: str, folder: Path) -> Path:
+    """'U' and 'MU' are the shipped campaigns; anything else is a file."""
+    shipped = folder / f"{name_or_file}.yaml"
+    if "/" not in name_or_file and not name_or_file.endswith(".yaml") and shipped.is_file():
+        return shipped
+    path = Path(name_or_file)
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
+        raise ModelError(name_or_file, None, "--use-case", f"a shipped use case ({known}) or a campaign file", "no such file")
+    return path
+
+
+def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | None = None) -> Campaign:
+    """Load and check a campaign file; ``scenario_waits`` are the named waits of its scenario, in order."""
+    doc = load_yaml(path)
+    doc.only("format", "version", "name", "description", "scenario", "vector", "situations")
+    if doc["format"].value != FORMAT:
+        raise doc["format"].fail(repr(FORMAT))
+    if doc["version"].value != 1:
+        raise doc["version"].fail("1")
+    scenario = resolve(doc["scenario"], doc["scenario"].text("a scenario file, relative to this file"))
+    if not scenario.is_file():
+        raise doc["scenario"].fail("a scenario file, relative to this file", f"{doc['scenario'].value!r}: no such file")
+    if scenario_waits is None:
+        from cobot_twin.core.config import load_cell_config
+        from cobot_twin.core.scenario import load_scenario
+
+        geometry = load_cell_config(Path(path).parents[1] / "cell.yaml")
+        scenario_waits = load_scenario(scenario, geometry, set(cell.process.constants)).waits
+    names = tuple(scenario_waits)
+    if not names:
+        raise doc["scenario"].fail("a scenario with named waits (the test vector)", "none")
+    vector = doc["vector"].only("total", "lower", "upper")
+    total = vector["total"].number()
+    if total <= 0:
+        raise vector["total"].fail("seconds > 0", repr(total))
+    lower, upper = _bounds(vector, "lower", names, 0.0), _bounds(vector, "upper", names, total)
+    if sum(lower) > total + 1e-9 or sum(upper) < total - 1e-9 or any(lo > hi for lo, hi in zip(lower, upper, strict=True)):
+        raise vector.fail(f"bounds that admit a vector summing to {total:g}",
+                          f"lower {list(lower)} and upper {list(upper)}")
+    variables = set(cell.state_variables())
+    groups = []
+    for item in doc["situations"].seq("a list of situation groups"):
+        item.only("name", "pairs", "values")
+        combos: list[tuple[str, ...]] = []
+        for key in ("pairs", "values"):
+            for entry in item[key].seq(f"a list of {key}") if item.has(key) else []:
+                combo = tuple(entry.names()) if key == "pairs" else (entry.name(),)
+                if key == "pairs" and len(combo) != 2:
+                    raise entry.fail("a pair of variables", repr(entry.value))
+                for v in combo:
+                    if v not in variables:
+                        raise entry.fail(f"variables of the model ({', '.join(sorted(variables))})", repr(v))
+                combos.append(combo)
+        if not combos:
+            raise item.fail("pairs or values", "neither")
+        groups.append(Group(item["name"].text("a name"), tuple(combos)))
+    if not groups:
+        raise doc["situations"].fail("at least one group", "none")
+    return Campaign(str(path), doc["name"].name(), scenario, names, total, lower, upper, tuple(groups))
+
+
+def _bounds(vector: Src, key: str, names: tuple[str, ...], default: float) -> tuple[float, ...]:
+    if not vector.has(key):
+        return tuple(default for _ in names)
+    given = vector[key].mapping()
+    for name, item in given.items():
+        if name not in names:
+            raise item.fail(f"a wait of the scenario ({', '.join(names)})", repr(name))
+        if item.number() < 0:
+            raise item.fail("seconds >= 0", repr(item.value))
+    return tuple(given[n].number() if given.has(n) else default for n in names)

@@ -1,0 +1,105 @@
+"""A campaign's folder: what it was asked to do, and one folder per test with its bag and result.
+
+    DIR/campaign.json            the parameters and every test vector
+    DIR/tests/007/bag/           the test's rosbag2
+    DIR/tests/007/log.txt        run_graph's stderr
+    DIR/tests/007/result.json    written last, atomically: the test is done
+
+A campaign run again with the same DIR and parameters skips the tests that
+have a result and runs the rest afresh (a test folder without a result is
+what an interrupted run left: it is cleared).  Other parameters in the same
+DIR are refused, naming the one that differs; more or fewer tests are
+allowed, since test i has the same vector whatever the number of tests.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.campaign.vectors import TestVector
+
+FORMAT = "cobot-campaign-run"
+RESULT = "result.json"
+# parameters a restart must share with the campaign it continues
+SAME = ("use_case", "campaign_sha256", "seed", "controller", "controller_sha256", "properties_sha256", "compose",
+        "snapshots")
+
+
+class CampaignMismatch(ValueError):
+    """The folder holds another campaign."""
+
+
+@dataclass(frozen=True)
+class Plan:
+    use_case: str
+    campaign_file: str
+    campaign_sha256: str
+    scenario: str
+    wait_names: tuple[str, ...]
+    seed: int
+    controller: str  # a policy table's path, "none" or "always-stop"
+    controller_sha256: str | None
+    properties_sha256: str  # the runtime properties the tests are checked against
+    compose: bool
+    snapshots: bool
+    vectors: tuple[TestVector, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        data = asdict(self)
+        data["vectors"] = [asdict(v) for v in self.vectors]
+        return {"format": FORMAT, **data}
+
+
+def sha256(path: str | Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def test_folder(out: Path, index: int) -> Path:
+    return out / "tests" / f"{index:03d}"
+
+
+def write_json(path: Path, data: Any) -> None:
+    """Write whole or not at all: a temporary file renamed over the target."""
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1, sort_keys=True))
+    os.replace(tmp, path)
+
+
+def prepare(out: Path, plan: Plan) -> tuple[list[TestVector], list[dict[str, Any]]]:
+    """Make or check DIR; the vectors still to run, and the results already there."""
+    out.mkdir(parents=True, exist_ok=True)
+    record = out / "campaign.json"
+    if record.exists():
+        try:
+            old = json.loads(record.read_text())
+        except json.JSONDecodeError as exc:
+            raise CampaignMismatch(f"{record}: expected a campaign record, found invalid JSON ({exc})") from None
+        new = plan.to_json()
+        for key in SAME:
+            if old.get(key) != new[key]:
+                raise CampaignMismatch(f"{out}: expected the campaign it holds ({key} = {old.get(key)!r}), "
+                                       f"found {key} = {new[key]!r}; use another --out")
+    write_json(record, plan.to_json())
+    todo, done = [], []
+    for vector in plan.vectors:
+        folder = test_folder(out, vector.index)
+        result = folder / RESULT
+        if result.exists():
+            data = json.loads(result.read_text())
+            if data.get("vector") == asdict(vector):
+                done.append(data)
+                continue
+        shutil.rmtree(folder, ignore_errors=True)
+        todo.append(vector)
+    return todo, done
+
+
+def forget(out: Path, index: int) -> None:
+    """Drop one test's result and bag, so that it runs again."""
+    shutil.rmtree(test_folder(out, index), ignore_errors=True)

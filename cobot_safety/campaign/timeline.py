@@ -1,0 +1,65 @@
+"""A test's timeline as a small PNG: factor phases, the safety mode, and where each person was.
+
+matplotlib draws it headless (Agg) into memory; the report embeds it, so the
+report stays one file.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from collections.abc import Sequence
+from typing import Any
+
+from cobot_safety.model.cell import Cell
+
+
+def _steps(points: Sequence[Sequence[float]], end: float) -> tuple[list[float], list[float]]:
+    xs = [float(t) for t, _ in points] + [end]
+    ys = [float(v) for _, v in points] + [float(points[-1][1])]
+    return xs, ys
+
+
+def png(timeline: dict[str, Any], cell: Cell, title: str) -> str:
+    """The timeline plot as a base64 PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = cell.variable_values()
+    end = float(timeline["end"]) or 1.0
+    values = timeline["values"]
+    fig, axes = plt.subplots(3, 1, figsize=(8.0, 3.6), sharex=True, dpi=80)
+    phases = [f.phase for f in cell.factors if f.phase in values]
+    for phase in phases:
+        xs, ys = _steps(values[phase], end)
+        axes[0].step(xs, ys, where="post", label=phase, linewidth=1.2)
+    axes[0].set_yticks(range(len(names[phases[0]])) if phases else [])
+    axes[0].set_yticklabels(names[phases[0]] if phases else [], fontsize=6)
+    axes[0].legend(fontsize=6, loc="upper right", ncol=len(phases))
+    if "safmod" in values:
+        xs, ys = _steps(values["safmod"], end)
+        axes[1].step(xs, ys, where="post", color="black", linewidth=1.2)
+        axes[1].set_yticks(range(len(names["safmod"])))
+        axes[1].set_yticklabels(names["safmod"], fontsize=6)
+    for person, line in sorted(timeline["persons"].items()):
+        if line:
+            xs, ys = _steps(line, end)
+            axes[2].step(xs, ys, where="post", label=person, linewidth=1.2)
+    axes[2].set_yticks(range(len(names["hloc"])))
+    axes[2].set_yticklabels(names["hloc"], fontsize=6)
+    axes[2].legend(fontsize=6, loc="upper right")
+    for accident in timeline.get("accidents", []):
+        for ax in axes:
+            ax.axvline(float(accident["time"]), color="red", linewidth=0.8)
+    axes[2].set_xlabel("sim time [s]", fontsize=7)
+    axes[0].set_title(title, fontsize=8)
+    for ax in axes:
+        ax.tick_params(labelsize=6)
+        ax.set_xlim(0, end)
+    fig.tight_layout(pad=0.3)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return base64.b64encode(buffer.getvalue()).decode("ascii")

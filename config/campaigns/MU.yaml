@@ -1,0 +1,19 @@
+# The test campaign of the misuse case MU (paper Sec. 7.1, Fig. 21): two
+# operators, the second entering the cell while the first has the arm across
+# the workbench.  The models assume one operator, so the campaign is expected
+# to find failures and to report them.
+format: cobot-campaign
+version: 1
+name: MU
+description: one operator reaches across the workbench while another walks to the spot welder, with random waits
+scenario: ../scenarios/MU.yaml
+vector:
+  total: 19.5                 # seconds, the sum of the four waits
+  lower: {at_workbench: 10.0, at_welder: 2.0}   # the first operator stays while the second walks in
+situations:
+  - name: walking to the welder
+    pairs: [[wact, hloc], [wact, rngDet], [rloc, rngDet], [rloc, hloc], [ract, rngDet], [ract, hloc]]
+    values: [notif, safmod, HCp, HSp]
+  - name: reaching across the workbench
+    pairs: [[wact, lgtBar], [rloc, lgtBar], [ract, lgtBar]]
+    values: [notif_leaveWrkb, safmod, HRWp]
