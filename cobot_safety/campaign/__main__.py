@@ -84,6 +84,8 @@ def run_campaign(use_case: str, tests: int, seed: int, out: Path, controller: st
     session = Session.open(use_case, tests, seed, out, controller, compose, snapshots)
     if rerun is not None:
         session.forget(rerun)
+    print(f"[campaign] {label}: {len(session.done)} of {len(session.plan.vectors)} tests done already, "
+          f"{len(session.todo)} to run, {min(jobs, max(1, len(session.todo)))} at a time; in {out}", file=sys.stderr, flush=True)
     bar, hear = _progress(len(session.todo), label)
     started = time.perf_counter()
     try:

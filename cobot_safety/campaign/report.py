@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Cover, Coverage, names
-from cobot_safety.campaign.store import test_folder
+from cobot_safety.campaign.store import folder_of
 from cobot_safety.campaign.timeline import png
 from cobot_safety.model.cell import Cell
 
@@ -126,7 +126,7 @@ def write_report(path: Path, title: str, parameters: dict[str, str], results: Se
     results = sorted(results, key=lambda r: (r["status"] == "passed", r["test"]))
     passed = sum(r["status"] == "passed" for r in results)
     params = "".join(f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in parameters.items())
-    tests = "".join(_test(r, cell, test_folder(path.parent, r["test"]) / "snapshots") for r in results)
+    tests = "".join(_test(r, cell, folder_of(path.parent, r["test"]) / "snapshots") for r in results)
     html = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title)}</title><style>{STYLE}</style>"
             f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
             f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"

@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Combo, shown
-from cobot_safety.campaign.store import RESULT, Plan, test_folder, write_json
+from cobot_safety.campaign.store import RESULT, Plan, folder_of, write_json
 from cobot_safety.campaign.vectors import TestVector
 from cobot_safety.model.cell import Cell
 from cobot_safety.verify.trace import Trace
@@ -92,7 +92,7 @@ class Children:
 def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequence[Combo], rerun: str,
              children: Children) -> dict[str, Any] | None:
     """Run one test and write its result (the last file of its folder); None if the campaign stopped meanwhile."""
-    folder = test_folder(out, vector.index)
+    folder = folder_of(out, vector.index)
     folder.mkdir(parents=True, exist_ok=True)
     command = run_command(plan, vector, folder)
     started = time.perf_counter()
@@ -118,7 +118,9 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
         trace = _trace(folder / "bag")
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
         result["timeline"] = timeline(trace, cell)
-        result["failures"] = [failure(p, trace, cell) for p in verification["properties"] if p["verdict"] != "PASS"]
+        bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
+        where = _distances(folder / "bag") if bad else {}
+        result["failures"] = [failure(p, trace, cell, where) for p in bad]
         run_ok = bool(summary.get("ok")) and not summary.get("lost")
         result["status"] = "passed" if verification["verdict"] == "PASS" and run_ok else "failed"
         if not run_ok:
@@ -146,6 +148,32 @@ def _trace(bag: Path) -> Trace:
     return trace
 
 
+def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
+    """Each person's distance to the welder's tip over time, from the people's poses in the bag."""
+    import math
+
+    from rosbags.rosbag2 import Reader
+
+    from cobot_safety.bags import typestore
+    from cobot_safety.interface.topics import Device
+    from cobot_safety.paths import config_file
+    from cobot_safety.verify.run import setup
+    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.human import JOINTS
+
+    tip = load_cell_config(config_file("cell.yaml")).weld_tip
+    topic = setup().topics[Device.HUMANS].absolute
+    x, y = JOINTS.index("base_x"), JOINTS.index("base_y")
+    store, out = typestore(), {}
+    with Reader(bag) as reader:
+        connections = [c for c in reader.connections if c.topic == topic]
+        for connection, stamp, raw in reader.messages(connections=connections):
+            msg = store.deserialize_cdr(raw, connection.msgtype)
+            d = math.hypot(msg.position[x] - tip[0], msg.position[y] - tip[1])
+            out.setdefault(msg.header.frame_id, []).append((stamp * 1e-9, round(d, 2)))
+    return out
+
+
 def timeline(trace: Trace, cell: Cell) -> dict[str, Any]:
     """What the report plots: the phases, the safety mode, the activities and where everybody was."""
     keep = [f.phase for f in cell.factors] + ["safmod", "ract", "wact", "rloc"]
@@ -161,11 +189,14 @@ def _at(points: Sequence[Sequence[float]], t: float) -> int:
     return value
 
 
-def situation(trace: Trace, cell: Cell, t: float) -> str:
-    """Where everybody was at ``t``, and what the machines did, in the model's value names."""
+def situation(trace: Trace, cell: Cell, t: float, distances: dict[str, list[tuple[float, float]]] | None = None) -> str:
+    """Where everybody was at ``t`` (region, and how far from the welder), and what the machines did."""
     names = cell.variable_values()
-    people = [f"{person} at {names['hloc'][_at(line, t)]}" for person, line in sorted(trace.persons.items())
-              if line and line[0][0] <= t + 1e-9]
+    people = []
+    for person, line in sorted(trace.persons.items()):
+        if line and line[0][0] <= t + 1e-9:
+            far = [d for when, d in (distances or {}).get(person, []) if when <= t + 1e-9]
+            people.append(f"{person} at {names['hloc'][_at(line, t)]}" + (f" ({far[-1]:.1f} m from the welder)" if far else ""))
     v = {k: _at(trace.values[k], t) for k in ("ract", "rloc", "wact", "safmod") if k in trace.values}
     machines = []
     if "ract" in v:
@@ -177,9 +208,10 @@ def situation(trace: Trace, cell: Cell, t: float) -> str:
     return "; ".join([", ".join(people) or "nobody in the cell", *machines])
 
 
-def failure(prop: dict[str, Any], trace: Trace, cell: Cell) -> dict[str, Any]:
+def failure(prop: dict[str, Any], trace: Trace, cell: Cell,
+            distances: dict[str, list[tuple[float, float]]] | None = None) -> dict[str, Any]:
     t = prop["first_violation"] if prop["verdict"] == "FAIL" else prop.get("open_since")
-    where = situation(trace, cell, t) if t is not None else ""
+    where = situation(trace, cell, t, distances) if t is not None else ""
     if prop["verdict"] == "INCONCLUSIVE" and prop.get("obligation"):
         where = f"{where} ({prop['obligation']})" if where else prop["obligation"]
     return {"property": prop["name"], "factor": prop["factor"], "verdict": prop["verdict"], "time": t, "situation": where}

@@ -81,9 +81,25 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
     if sum(lower) > total + 1e-9 or sum(upper) < total - 1e-9 or any(lo > hi for lo, hi in zip(lower, upper, strict=True)):
         raise vector.fail(f"bounds that admit a vector summing to {total:g}",
                           f"lower {list(lower)} and upper {list(upper)}")
-    variables = set(cell.state_variables())
+    situations = doc["situations"]
+    if isinstance(situations.value, str):  # a file of situations shared by campaigns
+        shared = resolve(situations, situations.text())
+        if not shared.is_file():
+            raise situations.fail("a situations file, relative to this file", f"{situations.value!r}: no such file")
+        other = load_yaml(shared)
+        other.only("format", "version", "groups")
+        if other["format"].value != "cobot-situations":
+            raise other["format"].fail("'cobot-situations'")
+        if other["version"].value != 1:
+            raise other["version"].fail("1")
+        situations = other["groups"]
+    groups = _groups(situations, set(cell.state_variables()))
+    return Campaign(str(path), doc["name"].name(), scenario, names, total, lower, upper, groups)
+
+
+def _groups(doc: Src, variables: set[str]) -> tuple[Group, ...]:
     groups = []
-    for item in doc["situations"].seq("a list of situation groups"):
+    for item in doc.seq("a list of situation groups, or a situations file"):
         item.only("name", "pairs", "values")
         combos: list[tuple[str, ...]] = []
         for key in ("pairs", "values"):
@@ -99,8 +115,8 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
             raise item.fail("pairs or values", "neither")
         groups.append(Group(item["name"].text("a name"), tuple(combos)))
     if not groups:
-        raise doc["situations"].fail("at least one group", "none")
-    return Campaign(str(path), doc["name"].name(), scenario, names, total, lower, upper, tuple(groups))
+        raise doc.fail("at least one group", "none")
+    return tuple(groups)
 
 
 def _bounds(vector: Src, key: str, names: tuple[str, ...], default: float) -> tuple[float, ...]:

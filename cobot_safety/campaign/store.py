@@ -60,7 +60,7 @@ def sha256(path: str | Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def test_folder(out: Path, index: int) -> Path:
+def folder_of(out: Path, index: int) -> Path:
     return out / "tests" / f"{index:03d}"
 
 
@@ -88,11 +88,11 @@ def prepare(out: Path, plan: Plan) -> tuple[list[TestVector], list[dict[str, Any
     write_json(record, plan.to_json())
     todo, done = [], []
     for vector in plan.vectors:
-        folder = test_folder(out, vector.index)
+        folder = folder_of(out, vector.index)
         result = folder / RESULT
         if result.exists():
             data = json.loads(result.read_text())
-            if data.get("vector") == asdict(vector):
+            if data.get("vector") == json.loads(json.dumps(asdict(vector))):  # as JSON has it: lists, not tuples
                 done.append(data)
                 continue
         shutil.rmtree(folder, ignore_errors=True)
@@ -102,4 +102,4 @@ def prepare(out: Path, plan: Plan) -> tuple[list[TestVector], list[dict[str, Any
 
 def forget(out: Path, index: int) -> None:
     """Drop one test's result and bag, so that it runs again."""
-    shutil.rmtree(test_folder(out, index), ignore_errors=True)
+    shutil.rmtree(folder_of(out, index), ignore_errors=True)

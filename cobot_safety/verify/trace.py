@@ -65,14 +65,15 @@ class _Recorder:
         self.reported: dict[str, float] = {}  # variable -> when a message first said its value
 
     def set(self, var: str, t: float, value: int) -> None:
-        self.reported.setdefault(var, t)
         points = self.values.setdefault(var, [(0.0, int(value))])
         last_t, last_v = points[-1]
         if last_v == value:
+            self.reported.setdefault(var, t)
             return
         if last_t >= t:  # one more value at the same sim time: keep the order, a microsecond later
             t = last_t + MICRO
         points.append((t, int(value)))
+        self.reported.setdefault(var, t)
 
 
 def trace_variables(cell: Cell, bindings: dict[str, Binding]) -> set[str]:

@@ -10,10 +10,4 @@ scenario: ../scenarios/MU.yaml
 vector:
   total: 19.5                 # seconds, the sum of the four waits
   lower: {at_workbench: 10.0, at_welder: 2.0}   # the first operator stays while the second walks in
-situations:
-  - name: walking to the welder
-    pairs: [[wact, hloc], [wact, rngDet], [rloc, rngDet], [rloc, hloc], [ract, rngDet], [ract, hloc]]
-    values: [notif, safmod, HCp, HSp]
-  - name: reaching across the workbench
-    pairs: [[wact, lgtBar], [rloc, lgtBar], [ract, lgtBar]]
-    values: [notif_leaveWrkb, safmod, HRWp]
+situations: shared/situations.yaml   # what the coverage counts

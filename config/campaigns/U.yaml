@@ -13,10 +13,4 @@ scenario: ../scenarios/U.yaml
 vector:
   total: 19.0                 # seconds, the sum of the four waits (below 20 s, as in the paper)
   lower: {at_welder: 0.5}     # long enough to be seen at the welder
-situations:
-  - name: walking to the welder
-    pairs: [[wact, hloc], [wact, rngDet], [rloc, rngDet], [rloc, hloc], [ract, rngDet], [ract, hloc]]
-    values: [notif, safmod, HCp, HSp]
-  - name: reaching across the workbench
-    pairs: [[wact, lgtBar], [rloc, lgtBar], [ract, lgtBar]]
-    values: [notif_leaveWrkb, safmod, HRWp]
+situations: shared/situations.yaml   # what the coverage counts
