@@ -13,8 +13,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from cobot_safety.model import names
 from cobot_safety.model.process import CONTROLLER_TURN, Actor, ProcessModel, load_process
-from cobot_safety.model.risk import PHASES, Factor, Option, RiskModel, load_risk
+from cobot_safety.model.risk import PHASES, Factor, RiskModel, load_risk
 
 SAFETY_MODE_VARIABLE = "safmod"
 TURN_VARIABLE = "turn"
@@ -30,16 +31,6 @@ def phase_in(factor: Factor, phases: Sequence[str]) -> str:
     if len(phases) == 1:
         return f"{factor.phase}={phases[0]}"
     return "(" + "|".join(f"{factor.phase}={p}" for p in phases) + ")"
-
-
-def decision_name(factor: Factor, kind: str) -> str:
-    """The decision parameter choosing among a factor's ``mit`` or ``res`` options."""
-    return f"dp{factor.name}{kind}"
-
-
-def option_id(factor: Factor, option: Option) -> str:
-    """The constant that names one option's value of its decision parameter."""
-    return f"{factor.name}{option.name}"
 
 
 @dataclass(frozen=True)
@@ -60,9 +51,9 @@ class Cell:
         """All combinations of activities the controllable actors can be in (T_Sa)."""
         return list(itertools.product(*(a.valid_activities for a in self.controllable)))
 
-    def expand_relevance(self, names: tuple[str, ...]) -> set[str]:
+    def expand_relevance(self, given: tuple[str, ...]) -> set[str]:
         """Activities named directly or through one of their groups."""
-        return {a.name for a in self.risk.activities if a.name in names or set(a.groups) & set(names)}
+        return {a.name for a in self.risk.activities if a.name in given or set(a.groups) & set(given)}
 
     def tuples_for(self, factor: Factor) -> list[ActivityTuple]:
         """Activity tuples in which ``factor`` is relevant: some actor is in a relevant activity."""
@@ -89,8 +80,8 @@ class Cell:
         """Decision parameter -> option ids, in encoding order."""
         result: dict[str, tuple[str, ...]] = {}
         for f in self.factors:
-            result[decision_name(f, "mit")] = tuple(option_id(f, o) for o in f.mitigations)
-            result[decision_name(f, "res")] = tuple(option_id(f, o) for o in f.resumptions)
+            result[names.decision(f, names.MITIGATION)] = tuple(names.option_id(f, o) for o in f.mitigations)
+            result[names.decision(f, names.RESUMPTION)] = tuple(names.option_id(f, o) for o in f.resumptions)
         return result
 
     def variable_values(self) -> dict[str, tuple[str, ...]]:
@@ -108,28 +99,23 @@ class Cell:
         return result
 
     def generated_formulas(self) -> set[str]:
-        names = {"OCE", "RCE", "CE", "MISHAP", "ACCIDENT", "CYCLEEND", "TURN_S", "OK_S"}
-        for f in self.factors:
-            names |= {f"CE_{f.name}", f"RCE_{f.name}", f"MCE_{f.name}", f"prMis{f.name}", f"REWGUARD_{f.name}"}
-        for d in self.process.domains:
-            names |= {f"TURN_{d}", f"OK_{d}"}
-        return names
+        return names.formulas(self)
 
     def state_variables(self) -> set[str]:
-        names = {TURN_VARIABLE, TOKEN_VARIABLE, SAFETY_MODE_VARIABLE}
-        names |= {a.activity_variable for a in self.process.actors.values()}
-        names |= {f.phase for f in self.factors}
-        return names | set(self.process.variables)
+        found = {TURN_VARIABLE, TOKEN_VARIABLE, SAFETY_MODE_VARIABLE}
+        found |= {a.activity_variable for a in self.process.actors.values()}
+        found |= {f.phase for f in self.factors}
+        return found | set(self.process.variables)
 
     def value_names(self) -> set[str]:
         """Constants of the generated model: enumerations, encodings and parameters."""
-        names = set(self.risk.activity_names) | set(self.risk.safety_modes) | set(PHASES)
-        names |= {"ag", CONTROLLER_TURN, *self.process.domains, *self.process.actors}
-        names |= set(self.risk.rewards.levels) | set(self.process.enum_values)
-        names |= set(self.process.constants) | set(self.process.parameters)
-        names |= {CONTROLLER_ENABLE, *self.decisions()}
-        names |= {oid for ids in self.decisions().values() for oid in ids}
-        return names
+        found = set(self.risk.activity_names) | set(self.risk.safety_modes) | set(PHASES)
+        found |= {"ag", CONTROLLER_TURN, *self.process.domains, *self.process.actors}
+        found |= set(self.risk.rewards.levels) | set(self.process.enum_values)
+        found |= set(self.process.constants) | set(self.process.parameters)
+        found |= {CONTROLLER_ENABLE, *self.decisions()}
+        found |= {oid for ids in self.decisions().values() for oid in ids}
+        return found
 
     def scope(self) -> set[str]:
         return self.state_variables() | self.value_names() | set(self.risk.predicates) | self.generated_formulas()
@@ -146,8 +132,8 @@ def _check_unique(cell: Cell) -> None:
         ("safety mode", set(cell.risk.safety_modes)),
         ("generated formula", cell.generated_formulas()),
     ]
-    for kind, names in groups:
-        for name in names:
+    for kind, found in groups:
+        for name in found:
             if name in seen and seen[name] != kind:
                 raise cell.risk.interface.origin.error(
                     "distinct names for variables, predicates, constants and values",
@@ -231,10 +217,11 @@ def load_cell(risk_model: Path) -> Cell:
     process = load_process(risk.process_file)
     cell = Cell(risk, process)
     _check_unique(cell)
+    names.check_distinct(cell)
     _check_actors(cell)
     _check_references(cell)
     _check_codes(cell)
     return cell
 
 
-__all__ = ["Cell", "load_cell", "decision_name", "option_id"]
+__all__ = ["Cell", "load_cell"]

@@ -21,6 +21,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.design_space import describe, label
 from cobot_safety.synthesis.family import FamilyModel
@@ -92,52 +93,56 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
     """The requirements and the labels they need in the model."""
     mx, mn = ("max", "min") if setting == "mdp" else ("", "")
     labels: dict[str, str] = {}
+    done, end = names.FINISHED, names.CYCLE_END
     reqs = [
         Requirement("final_reachable", "well-formedness", "the production cycle can finish", "EF final",
-                    f'P{mx}=? [F "final"]', ">", 0.0),
+                    f'P{mx}=? [F "{done}"]', ">", 0.0),
         Requirement("no_early_deadlock", "well-formedness", "no deadlock before the end of the cycle",
-                    "not EF(deadlock & !final)", f'P{mx}=? [F ("deadlock" & !"FINAL")]', "=", 0.0),
+                    "not EF(deadlock & !final)", f'P{mx}=? [F ("deadlock" & !"{end}")]', "=", 0.0),
         Requirement("initial_not_final", "well-formedness", "no initial state is final", "forall s: !final | !init",
-                    '"FINAL" at the initial state', "=", 0.0, initial_label="FINAL"),
+                    f'"{end}" at the initial state', "=", 0.0, initial_label=end),
     ]
     for f in cell.factors:
         n, p = f.name, f.phase
-        labels[f"occ_{n}"] = f"RCE_{n} | CE_{n}"
-        labels[f"sees_{n}"] = f"CE_{n}"
-        labels[f"act_{n}"] = f"{p}=act"
-        labels[f"mit_{n}"] = f"{p}=mit"
-        labels[f"inact_{n}"] = f"{p}=inact"
+        ce, rce = names.detected(f), names.truth(f)
+        # this check's own labels, each named once: {role}_{factor}
+        lab = {role: f"{role}_{n}" for role in ("occ", "sees", "act", "mit", "inact", "handling", "mitigated", "detect", "respond")}
+        labels[lab["occ"]] = f"{rce} | {ce}"
+        labels[lab["sees"]] = ce
+        labels[lab["act"]] = f"{p}=act"
+        labels[lab["mit"]] = f"{p}=mit"
+        labels[lab["inact"]] = f"{p}=inact"
         # premises of the handling requirements: after a mishap the cycle is over, nothing is owed
-        labels[f"handling_{n}"] = f"{p}=act & !MISHAP"
-        labels[f"mitigated_{n}"] = f"{p}=mit & !MISHAP"
-        labels[f"detect_{n}"] = f"TURN_S & !MISHAP & CE_{n} & ({p}=inact | {p}=mit | {p}=res)"
-        labels[f"respond_{n}"] = f"TURN_S & !MISHAP & CE_{n} & RCE_{n} & ({p}=inact | {p}=mit | {p}=res)"
+        labels[lab["handling"]] = f"{p}=act & !MISHAP"
+        labels[lab["mitigated"]] = f"{p}=mit & !MISHAP"
+        labels[lab["detect"]] = f"TURN_S & !MISHAP & {ce} & ({p}=inact | {p}=mit | {p}=res)"
+        labels[lab["respond"]] = f"TURN_S & !MISHAP & {ce} & {rce} & ({p}=inact | {p}=mit | {p}=res)"
         reqs += [
             Requirement(f"{n}_can_occur", "well-formedness", f"{n} can occur during a cycle", f"EF({n} & !final)",
-                        f'P{mx}=? [F ("occ_{n}" & !"FINAL")]', ">", 0.0),
+                        f'P{mx}=? [F ("{lab["occ"]}" & !"{end}")]', ">", 0.0),
             Requirement(f"{n}_not_inevitable", "well-formedness", f"{n} is not inevitable", f"not AF {n}",
-                        f'P{mn}=? [F "occ_{n}"]', "<", 1.0),
+                        f'P{mn}=? [F "{lab["occ"]}"]', "<", 1.0),
             Requirement(f"{n}_detected", "correctness", f"at its turn, the controller detects {n} within {thresholds.detect_steps} steps",
-                        f"AG(zeta_{n} -> AF<={thresholds.detect_steps} {n})", f'P{mn}=? [F<={thresholds.detect_steps} "act_{n}"]',
-                        ">=", 1.0, premise=f"detect_{n}"),
+                        f"AG(zeta_{n} -> AF<={thresholds.detect_steps} {n})", f'P{mn}=? [F<={thresholds.detect_steps} "{lab["act"]}"]',
+                        ">=", 1.0, premise=lab["detect"]),
             Requirement(f"{n}_responds", "correctness", f"the controller responds to the belief of {n} while it lasts",
-                        f"AG(zeta_{n} & chi_{n} -> A(zeta_{n} U {n}))", f'P{mn}=? ["sees_{n}" U "act_{n}"]',
-                        ">=", 1.0, premise=f"respond_{n}"),
+                        f"AG(zeta_{n} & chi_{n} -> A(zeta_{n} U {n}))", f'P{mn}=? ["{lab["sees"]}" U "{lab["act"]}"]',
+                        ">=", 1.0, premise=lab["respond"]),
             Requirement(f"{n}_mitigated", "correctness", f"once {n} is detected, it is mitigated",
-                        f"AG({n} -> P>={thresholds.p_handle} [F mitigated])", f'P{mn}=? [F "mit_{n}"]',
-                        ">=", thresholds.p_handle, premise=f"handling_{n}"),
+                        f"AG({n} -> P>={thresholds.p_handle} [F mitigated])", f'P{mn}=? [F "{lab["mit"]}"]',
+                        ">=", thresholds.p_handle, premise=lab["handling"]),
             Requirement(f"{n}_resumed", "correctness", f"once {n} is mitigated, the controller resumes",
-                        f"AG(mitigated -> P>={thresholds.p_handle} [F inactive])", f'P{mn}=? [F "inact_{n}"]',
-                        ">=", thresholds.p_handle, premise=f"mitigated_{n}"),
+                        f"AG(mitigated -> P>={thresholds.p_handle} [F inactive])", f'P{mn}=? [F "{lab["inact"]}"]',
+                        ">=", thresholds.p_handle, premise=lab["mitigated"]),
             Requirement(f"{n}_finishes", "correctness", f"after {n} the cycle can still finish",
-                        f"AG({n} -> P>={thresholds.p_resume} [F final])", f'P{mn}=? [F "final"]',
-                        ">=", thresholds.p_resume, premise=f"handling_{n}"),
+                        f"AG({n} -> P>={thresholds.p_resume} [F final])", f'P{mn}=? [F "{done}"]',
+                        ">=", thresholds.p_resume, premise=lab["handling"]),
         ]
     reqs += [
         Requirement("mishap_free", "correctness", "mishap freedom is likely", f"P>{thresholds.p_mishap_free} [G !mishap]",
-                    f'P{mn}=? [G !"MISHAP"]', ">", thresholds.p_mishap_free),
+                    f'P{mn}=? [G !"{names.MISHAP}"]', ">", thresholds.p_mishap_free),
         Requirement("longrun_mishap", "correctness", "the long-run probability of a mishap is low",
-                    f"S<{thresholds.p_longrun_mishap} [mishap]", f'LRA{mx}=? ["MISHAP"]', "<", thresholds.p_longrun_mishap),
+                    f"S<{thresholds.p_longrun_mishap} [mishap]", f'LRA{mx}=? ["{names.MISHAP}"]', "<", thresholds.p_longrun_mishap),
     ]
     return reqs, labels
 

@@ -12,7 +12,8 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
-from cobot_safety.model.cell import Cell, decision_name
+from cobot_safety.model import names
+from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.generator import Configuration
 
 
@@ -33,9 +34,10 @@ def slots(cell: Cell) -> list[Slot]:
     """The choices of the design space.  A factor's resumption is a choice only if it has alternatives."""
     result: list[Slot] = []
     for f in cell.factors:
-        result.append(Slot(f.name, decision_name(f, "mit"), tuple(o.name for o in f.mitigations)))
+        mit, res = names.MITIGATION, names.RESUMPTION
+        result.append(Slot(names.choice_key(f, mit), names.decision(f, mit), tuple(o.name for o in f.mitigations)))
         if len(f.resumptions) > 1:
-            result.append(Slot(f"{f.name}res", decision_name(f, "res"), tuple(o.name for o in f.resumptions)))
+            result.append(Slot(names.choice_key(f, res), names.decision(f, res), tuple(o.name for o in f.resumptions)))
     return result
 
 

@@ -20,12 +20,13 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.design_space import describe
 from cobot_safety.synthesis.family import FamilyModel, map_chunks
 from cobot_safety.synthesis.generator import Configuration, Generator, Setting
 
-_REWARD_MODEL = {"productivity": "prod", "nuisance": "nuisance", "disruption": "disruption", "effort": "effort"}
+_REWARD_MODEL = {"productivity": names.PROD, "nuisance": names.NUISANCE, "disruption": names.DISRUPTION, "effort": names.EFFORT}
 
 
 def property_suite(cell: Cell, setting: Setting) -> dict[str, str]:
@@ -33,11 +34,12 @@ def property_suite(cell: Cell, setting: Setting) -> dict[str, str]:
     q = "max" if setting == "mdp" else ""  # the environment's choices resolved to the maximum
     suite = {name: f'R{{"{model}"}}{q}=? [C<=T]' for name, model in _REWARD_MODEL.items()}
     for f in cell.factors:
-        suite[f"risk_{f.name}"] = f'R{{"risk_{f.name}"}}{q}=? [C<=T]'
-    suite["p_finish"] = f'P{q}=? [F "final"]'
+        risk = names.risk(f.name)
+        suite[risk] = f'R{{"{risk}"}}{q}=? [C<=T]'
+    suite["p_finish"] = f'P{q}=? [F "{names.FINISHED}"]'
     # Formula (3): P_min [ !MISHAP W SAFE ] = 1 - P_max [ !SAFE U MISHAP ] (MISHAP implies !SAFE).
-    suite["mishap_before_safe"] = f'P{q}=? [ !"SAFE" U "MISHAP" ]'
-    suite["early_deadlock"] = f'P{q}=? [ F ("deadlock" & !"FINAL") ]'
+    suite["mishap_before_safe"] = f'P{q}=? [ !"{names.SAFE}" U "{names.MISHAP}" ]'
+    suite["early_deadlock"] = f'P{q}=? [ F ("deadlock" & !"{names.CYCLE_END}") ]'
     return suite
 
 
@@ -61,7 +63,7 @@ class Figures:
         data = asdict(self)
         factors = data.pop("risk_factors")
         out: dict[str, object] = {"controller": data.pop("controller"), "productivity": data.pop("productivity"), "risk": data.pop("risk")}
-        out.update({f"risk_{name}": value for name, value in factors.items()})
+        out.update({names.risk(name): value for name, value in factors.items()})
         out.update(data)
         return out
 
@@ -91,7 +93,7 @@ class Evaluator:
         family = FamilyModel(self.cell, self.setting, self.constants, configurations, generator=self.generator)
         values = family.check(property_suite(self.cell, self.setting))
         rows = family.built.row_counts()
-        hazard = family.label("hazard")
+        hazard = family.label(names.HAZARD)
         return [self._figures(family, config, hazard, values, rows) for config in configurations]
 
     def _figures(
@@ -100,7 +102,7 @@ class Evaluator:
     ) -> Figures:
         part = family.part(config)
         s0 = family.initial(config)
-        risk_factors = {f.name: float(values[f"risk_{f.name}"][s0]) for f in self.cell.factors}
+        risk_factors = {f.name: float(values[names.risk(f.name)][s0]) for f in self.cell.factors}
         scaling = self.cell.risk.rewards.risk_scaling
         region = part & hazard
         freedom = 1.0 - values["mishap_before_safe"][region]

@@ -17,22 +17,26 @@ Two settings (paper Sec. 5):
 For evaluation, ``family`` turns the decision parameters into constant state
 variables with one initial state per configuration, so that one model build
 covers many configurations (their reachable parts are disjoint).
+
+Every name the model makes up (actions, formulas, decision constants, labels,
+reward structures) comes from :mod:`cobot_safety.model.names`, which the
+reward sections (:mod:`cobot_safety.synthesis.rewards`), evaluation, the
+checks and policy extraction use too.
 """
 
 from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass, field
-from typing import Iterable, Literal, Mapping, Sequence
+from typing import Literal, Mapping, Sequence
 
+from cobot_safety.model import names
 from cobot_safety.model.cell import (
     CONTROLLER_ENABLE,
     SAFETY_MODE_VARIABLE,
     TOKEN_VARIABLE,
     TURN_VARIABLE,
     Cell,
-    decision_name,
-    option_id,
     phase_in,
 )
 from cobot_safety.model.process import CONTROLLER_TURN, Branch, Command
@@ -43,6 +47,8 @@ from cobot_safety.synthesis.gradient import (
     most_permissive,
     resumption_target,
 )
+from cobot_safety.synthesis.rewards import has_function_step, write_rewards
+from cobot_safety.synthesis.writer import Writer, assign, conj, fmt
 
 Setting = Literal["mdp", "dtmc"]
 GROUP_ACTIVE = ("act", "mit1", "mit2")
@@ -73,56 +79,15 @@ class GeneratedModel:
     warnings: list[str] = field(default_factory=list)
     commands: int = 0
     controller_actions: frozenset[str] = frozenset()  # the actions the safety controller takes at its turn
+    actions: tuple[str, ...] = ()  # every action, in the order of its first command (policy tie-breaks)
 
     @property
     def sha256(self) -> str:
         return hashlib.sha256(self.text.encode()).hexdigest()
 
 
-def _fmt(value: float | int) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int) or float(value).is_integer():
-        return str(int(value))
-    return repr(float(value))
-
-
-def _conj(*parts: str) -> str:
-    return " & ".join(p for p in parts if p)
-
-
-def _assign(pairs: Iterable[tuple[str, str]]) -> str:
-    return "&".join(f"({var}'={value})" for var, value in pairs)
-
-
 def _sf_predicate(option: Option) -> str:
     return " & ".join(f"{var}={code.text}" for var, code in option.safety_function)
-
-
-class _Writer:
-    def __init__(self) -> None:
-        self.lines: list[str] = []
-        self.commands = 0
-        self.actions: set[str] = set()
-        self.controller_actions: set[str] = set()
-
-    def line(self, text: str = "") -> None:
-        self.lines.append(text)
-
-    def comment(self, text: str) -> None:
-        self.lines.append(f"// {text}")
-
-    def command(self, action: str, guard: str, updates: str, controller: bool = False) -> None:
-        self.lines.append(f"[{action}] {guard} -> {updates};")
-        self.commands += 1
-        self.actions.add(action)
-        if controller:
-            self.controller_actions.add(action)
-
-    def reward(self, action: str, guard: str, value: str) -> None:
-        """A transition reward; items for actions the module lacks are left out (Storm rejects them)."""
-        if action in self.actions:
-            self.lines.append(f"[{action}] {guard} : {value};")
 
 
 class Generator:
@@ -154,7 +119,7 @@ class Generator:
         only knows the labels of the built model when it checks on all states."""
         if configuration is not None and family is not None:
             raise ValueError("give a configuration or a family, not both")
-        w = _Writer()
+        w = Writer()
         constants = dict(constants or {})
         w.line(setting)
         w.line()
@@ -164,10 +129,11 @@ class Generator:
             self._family_variables(w)
         self._module(w, init_inline=family is None)
         self._labels(w, family, extra_labels or {})
-        self._rewards(w)
+        write_rewards(w, self.cell)
         if family is not None:
             self._family_init(w, family)
-        return GeneratedModel("\n".join(w.lines) + "\n", setting, list(self.warnings), w.commands, frozenset(w.controller_actions))
+        return GeneratedModel("\n".join(w.lines) + "\n", setting, list(self.warnings), w.commands,
+                              frozenset(w.controller_actions), tuple(w.actions))
 
     # ------------------------------------------------------- sanity warnings
     def _check_activity_switches(self) -> None:
@@ -184,18 +150,18 @@ class Generator:
 
     # ------------------------------------------------------------ constants
     def _constants(
-        self, w: _Writer, overrides: dict[str, float | int], configuration: Configuration | None,
+        self, w: Writer, overrides: dict[str, float | int], configuration: Configuration | None,
         family: Sequence[Configuration] | None, open_parameters: bool,
     ) -> None:
         p, r = self.process, self.risk
         w.comment("design-space parameters")
         for name, param in p.parameters.items():
             if name in overrides:
-                w.line(f"const double {name} = {_fmt(overrides[name])};")
+                w.line(f"const double {name} = {fmt(overrides[name])};")
             elif open_parameters:
-                w.line(f"const double {name}; // range [{_fmt(param.low)}, {_fmt(param.high)}]")
+                w.line(f"const double {name}; // range [{fmt(param.low)}, {fmt(param.high)}]")
             else:
-                w.line(f"const double {name} = {_fmt(param.value)};")
+                w.line(f"const double {name} = {fmt(param.value)};")
         w.line()
         w.comment("activities, safety modes and factor phases")
         w.line(" ".join(f"const int {a} = {i};" for i, a in enumerate(r.activity_names)))
@@ -206,11 +172,11 @@ class Generator:
         w.line(" ".join(f"const int {d} = {i};" for i, d in enumerate((CONTROLLER_TURN, *p.domains))))
         w.line(" ".join(f"const int {a} = {i + 1};" for i, a in enumerate(p.actors)))
         w.comment("productivity levels")
-        w.line(" ".join(f"const double {k} = {_fmt(v)};" for k, v in r.rewards.levels.items()))
+        w.line(" ".join(f"const double {k} = {fmt(v)};" for k, v in r.rewards.levels.items()))
         w.line()
         w.comment("uncontrollable parameters")
         for name, const in p.constants.items():
-            value = _fmt(overrides[name]) if name in overrides else const.value.text
+            value = fmt(overrides[name]) if name in overrides else const.value.text
             w.line(f"const {const.type} {name} = {value};" + (f" // {const.doc}" if const.doc else ""))
         w.line()
         w.comment("enumerations")
@@ -234,7 +200,7 @@ class Generator:
         w.line()
 
     # ------------------------------------------------------------- formulas
-    def _formulas(self, w: _Writer) -> None:
+    def _formulas(self, w: Writer) -> None:
         r, p = self.risk, self.process
         w.comment("predicates")
         for name in self._predicate_order():
@@ -242,12 +208,11 @@ class Generator:
         w.comment("critical events: CE detected (sensor), RCE ground truth")
         for f in self.factors:
             mce = [f"{g.phase}!=mit" for g in self.factors if f.name in g.mit_prevents_mit]
-            w.line(f"formula CE_{f.name} = {_conj(*self.cell.detection_terms(f))};")
-            w.line(f"formula MCE_{f.name} = {_conj(*mce) or 'true'};")
-            w.line(f"formula RCE_{f.name} = {_conj(*self.cell.truth_terms(f))};")
-        names = [f.name for f in self.factors]
-        w.line("formula OCE = " + " | ".join(f"RCE_{n}" for n in names) + ";")
-        w.line("formula RCE = " + " | ".join(f"CE_{n}" for n in names) + ";")
+            w.line(f"formula {names.detected(f)} = {conj(*self.cell.detection_terms(f))};")
+            w.line(f"formula {names.mitigation_allowed(f)} = {conj(*mce) or 'true'};")
+            w.line(f"formula {names.truth(f)} = {conj(*self.cell.truth_terms(f))};")
+        w.line("formula OCE = " + " | ".join(names.truth(f) for f in self.factors) + ";")
+        w.line("formula RCE = " + " | ".join(names.detected(f) for f in self.factors) + ";")
         w.line("formula CE = OCE | RCE;")
         mishap = " | ".join(f"{f.phase}=mis" for f in self.factors)
         w.line(f"formula MISHAP = {mishap};")
@@ -255,18 +220,18 @@ class Generator:
         w.line(f"formula CYCLEEND = MISHAP | (!CE & {r.final});")
         w.line(f"formula TURN_S = {TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=1;")
         for d in p.domains:
-            w.line(f"formula TURN_{d} = {TURN_VARIABLE}={d};")
+            w.line(f"formula {names.turn(d)} = {TURN_VARIABLE}={d};")
         w.line("formula OK_S = TURN_S & !CYCLEEND;")
         for d in p.domains:
-            w.line(f"formula OK_{d} = TURN_{d} & !CYCLEEND;")
+            w.line(f"formula {names.ok(d)} = {names.turn(d)} & !CYCLEEND;")
         w.comment("mishap probability of each factor in the current safety mode")
         for f in self.factors:
             chain = "0"
             for mode in reversed(r.safety_modes):
-                chain = f"({SAFETY_MODE_VARIABLE}={mode} ? {_fmt(r.rewards.mode_factors[mode][f.name])} : {chain})"
-            w.line(f"formula prMis{f.name} = {chain} * {_fmt(f.mishap.probability)};")
+                chain = f"({SAFETY_MODE_VARIABLE}={mode} ? {fmt(r.rewards.mode_factors[mode][f.name])} : {chain})"
+            w.line(f"formula {names.mishap_probability(f)} = {chain} * {fmt(f.mishap.probability)};")
         for f in self.factors:
-            w.line(f"formula REWGUARD_{f.name} = {f.phase}!=inact & {f.phase}!=mis;")
+            w.line(f"formula {names.reward_guard(f)} = {f.phase}!=inact & {f.phase}!=mis;")
         w.line()
 
     def _predicate_order(self) -> list[str]:
@@ -291,7 +256,7 @@ class Generator:
         return order
 
     # --------------------------------------------------------------- module
-    def _family_variables(self, w: _Writer) -> None:
+    def _family_variables(self, w: Writer) -> None:
         w.comment("decision parameters as constant state variables: one initial state per configuration")
         w.line(f"global {CONTROLLER_ENABLE} : [0..1];")
         for name, ids in self.cell.decisions().items():
@@ -312,7 +277,7 @@ class Generator:
         decls += [(v.name, f"[{v.low}..{v.high}]", str(v.init)) for v in p.variables.values()]
         return decls
 
-    def _module(self, w: _Writer, init_inline: bool) -> None:
+    def _module(self, w: Writer, init_inline: bool) -> None:
         w.line(f"module {self.process.name}")
         for name, rng, init in self._declarations():
             w.line(f"{name} : {rng}" + (f" init {init};" if init_inline else ";"))
@@ -326,9 +291,9 @@ class Generator:
         w.line("endmodule")
         w.line()
 
-    def _process_command(self, w: _Writer, command: Command) -> None:
-        prefix = "TURN_S" if command.turn == CONTROLLER_TURN else f"OK_{command.turn}"
-        guard = _conj(prefix, f"({command.guard.text})")
+    def _process_command(self, w: Writer, command: Command) -> None:
+        prefix = "TURN_S" if command.turn == CONTROLLER_TURN else names.ok(command.turn)
+        guard = conj(prefix, f"({command.guard.text})")
         branches = [self._branch(b) for b in command.branches]
         if len(command.branches) == 1 and command.branches[0].prob is None:
             updates = branches[0]
@@ -342,14 +307,14 @@ class Generator:
         pairs = [(var, code.text) for var, code in branch.assign]
         if branch.ends_turn:
             pairs.append((TURN_VARIABLE, CONTROLLER_TURN))
-        return _assign(pairs) if pairs else "true"
+        return assign(pairs) if pairs else "true"
 
     # ----------------------------------------------------------- controller
     def _tuple_guard(self, t: Sequence[str]) -> str:
         return " & ".join(f"{a.activity_variable}={act}" for a, act in zip(self.cell.controllable, t, strict=True))
 
     def _dp(self, f: Factor, kind: str, option: Option) -> str:
-        return f"{decision_name(f, kind)}={option_id(f, option)}"
+        return f"{names.decision(f, kind)}={names.option_id(f, option)}"
 
     def _risk_states(self, f: Factor) -> list[list[tuple[Factor, tuple[str, ...]]]]:
         """Every combination of phase groups of the other factors (the relevant risk states)."""
@@ -359,7 +324,7 @@ class Generator:
             states = [s + [(g, grp)] for s in states for grp in (("inact",), GROUP_ACTIVE, GROUP_MITIGATED)]
         return states
 
-    def _controller(self, w: _Writer) -> None:
+    def _controller(self, w: Writer) -> None:
         f_all = self.factors
 
         def ctl(action: str, guard: str, updates: str) -> None:
@@ -367,19 +332,20 @@ class Generator:
 
         inactive = " & ".join(f"{f.phase}=inact" for f in f_all)
         w.comment("turn scheduler: idle when nothing is detected and no factor is being handled")
-        ctl("si_idle", f"OK_S & !RCE & {inactive}", PASS_TOKEN)
-        ctl("si_idle", f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
+        ctl(names.IDLE, f"OK_S & !RCE & {inactive}", PASS_TOKEN)
+        ctl(names.IDLE, f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
         esc = self.risk.mishap_escalation
         w.comment("escalation of an unhandled critical event into a mishap")
         for f in f_all:
-            guard = f"TURN_{esc.turn} & !CYCLEEND & {esc.guard.text} & (CE_{f.name}|RCE_{f.name})"
-            w.command(f"{f.name}mishap", guard, f"prMis{f.name}:({f.phase}'=mis)&(turn'=sc) + (1-prMis{f.name}):(turn'=sc)")
+            guard = f"{names.turn(esc.turn)} & !CYCLEEND & {esc.guard.text} & ({names.detected(f)}|{names.truth(f)})"
+            pr = names.mishap_probability(f)
+            w.command(names.escalation(f), guard, f"{pr}:({f.phase}'=mis)&(turn'=sc) + (1-{pr}):(turn'=sc)")
 
         w.comment("endangerments: detection of a critical event")
         for f in f_all:
             for t in self.cell.tuples_for(f):
-                guard = _conj("OK_S", "!" + phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), f"CE_{f.name}")
-                ctl(f"si_{f.name}act", guard, f"({f.phase}'=act)")
+                guard = conj("OK_S", "!" + phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), names.detected(f))
+                ctl(names.detection(f), guard, f"({f.phase}'=act)")
 
         w.comment("mitigation, step 1: switch the safety mode (Eq. 1)")
         grad_m = self.risk.mode_gradient
@@ -388,8 +354,8 @@ class Generator:
                 for o in f.mitigations:
                     new = mitigation_update(grad_m, mode, o.target.safety_mode)
                     upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "mit1")]
-                    guard = _conj("OK_S", f"{f.phase}=act", self._dp(f, "mit", o), f"{SAFETY_MODE_VARIABLE}={mode}")
-                    ctl(f"si_{o.name}safmod", guard, _assign(upd))
+                    guard = conj("OK_S", f"{f.phase}=act", self._dp(f, names.MITIGATION, o), f"{SAFETY_MODE_VARIABLE}={mode}")
+                    ctl(names.mode_switch(f, o), guard, assign(upd))
 
         w.comment("mitigation, step 2: switch the activities (Eq. 1)")
         grad_a = self.risk.activity_gradient
@@ -397,7 +363,7 @@ class Generator:
             tuples = self.cell.tuples_for(f)
             if not any(o.event for o in f.mitigations):
                 for t in tuples:
-                    ctl(f"s_noop{f.name}mit", _conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
+                    ctl(names.no_activity_switch(f, names.MITIGATION), conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
                 continue
             for t in tuples:
                 for o in f.mitigations:
@@ -408,34 +374,35 @@ class Generator:
                         new = mitigation_update(grad_a, current, o.target.activity, actor.valid_activities)
                         if new != current:
                             upd.append((actor.activity_variable, new))
-                    guard = _conj("OK_S", f"{f.phase}=mit1", self._dp(f, "mit", o), self._tuple_guard(t))
-                    ctl(f"s_{f.name}{o.event}", guard, _assign([*upd, (f.phase, "mit2")]))
+                    guard = conj("OK_S", f"{f.phase}=mit1", self._dp(f, names.MITIGATION, o), self._tuple_guard(t))
+                    ctl(names.activity_switch(f, o), guard, assign([*upd, (f.phase, "mit2")]))
 
         w.comment("mitigation, step 3: the safety function acts while the causal factor persists")
         for f in f_all:
             for o in f.mitigations:
-                base = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f.causal_factor)
+                base = conj("OK_S", f"{f.phase}=mit2", self._dp(f, names.MITIGATION, o), f.causal_factor)
+                action = names.safety_function(f, o)
                 if o.safety_function:
                     sf = _sf_predicate(o)
-                    ctl(f"si_{o.name}fun", _conj(base, f"!({sf})"), _assign((v, c.text) for v, c in o.safety_function) + "&" + PASS_TOKEN)
-                    ctl(f"si_{o.name}fun", _conj(base, f"({sf})"), PASS_TOKEN)
+                    ctl(action, conj(base, f"!({sf})"), assign((v, c.text) for v, c in o.safety_function) + "&" + PASS_TOKEN)
+                    ctl(action, conj(base, f"({sf})"), PASS_TOKEN)
                 else:
-                    ctl(f"si_{o.name}fun", base, PASS_TOKEN)
+                    ctl(action, base, PASS_TOKEN)
 
         w.comment("mitigation, step 4: the causal factor is gone")
         for f in f_all:
             for o in f.mitigations:
-                guard = _conj("OK_S", f"{f.phase}=mit2", self._dp(f, "mit", o), f"!({f.causal_factor})")
-                ctl(f"si_{f.name}mit", guard, f"({f.phase}'=mit)")
+                guard = conj("OK_S", f"{f.phase}=mit2", self._dp(f, names.MITIGATION, o), f"!({f.causal_factor})")
+                ctl(names.mitigated(f), guard, f"({f.phase}'=mit)")
 
         w.comment("resumption, step 1: switch the safety function off")
         for f in f_all:
             active = [_sf_predicate(o) for o in f.mitigations if o.safety_function]
             for o in f.resumptions:
-                if not o.safety_function or not active:
+                if not has_function_step(f, o, resumption=True):
                     continue
-                guard = _conj("OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
-                ctl(f"si_{o.name}fun", guard, _assign((v, c.text) for v, c in o.safety_function))
+                guard = conj("OK_S", f"{f.phase}=mit", self._dp(f, names.RESUMPTION, o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
+                ctl(names.safety_function(f, o), guard, assign((v, c.text) for v, c in o.safety_function))
 
         # Step 3 is written before step 2: the guards of the two exclude each other for one
         # factor, so the order means nothing to the model, but it is the order in which a
@@ -445,7 +412,7 @@ class Generator:
         w.comment("resumption, step 3: resume the activities (Eq. 2) and hand the turn on")
         for f in f_all:
             if not any(o.event for o in f.resumptions):
-                ctl(f"s_noop{f.name}res", _conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
+                ctl(names.no_activity_switch(f, names.RESUMPTION), conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
                 continue
             for rs in self._risk_states(f):
                 present = [g for g, grp in rs if grp != ("inact",)]
@@ -465,11 +432,11 @@ class Generator:
                                     f"{target!r}, riskier than all of them",
                                 )
                             upd.append((actor.activity_variable, fitted))
-                        guard = _conj(
-                            "OK_S", f"{f.phase}=res", self._dp(f, "res", o), f"!CE_{f.name}", f"!({f.causal_factor})",
+                        guard = conj(
+                            "OK_S", f"{f.phase}=res", self._dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!({f.causal_factor})",
                             *rs_guard, self._tuple_guard(t),
                         )
-                        ctl(f"s_{f.name}{o.event}", guard, _assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
+                        ctl(names.activity_switch(f, o), guard, assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
 
         w.comment("resumption, step 2: switch to the most permissive safety mode the risk state allows (Eq. 2)")
         for f in f_all:
@@ -481,17 +448,17 @@ class Generator:
                         own = o.target.safety_mode or mode
                         new = resumption_target(grad_m, own, self._constraints(present, "safety_mode"))
                         upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "res")]
-                        guard = _conj(
-                            "OK_S", f"{f.phase}=mit", self._dp(f, "res", o), f"!CE_{f.name}", f"!{f.causal_factor}",
+                        guard = conj(
+                            "OK_S", f"{f.phase}=mit", self._dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!{f.causal_factor}",
                             *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
                         )
-                        ctl(f"si_{o.name}safmod", guard, _assign(upd))
+                        ctl(names.mode_switch(f, o), guard, assign(upd))
 
         w.comment("end of the cycle: switch the controllable actors off (also after a mishap)")
         off = self.risk.shutdown_activity
         vars_ = [a.activity_variable for a in self.cell.controllable]
         all_off = " & ".join(f"{v}={off}" for v in vars_)
-        w.command("p_final", f"CYCLEEND & !({all_off})", _assign((v, off) for v in vars_))
+        w.command(names.FINAL, f"CYCLEEND & !({all_off})", assign((v, off) for v in vars_))
 
     def _constraints(self, present: list[Factor], dimension: str) -> list[str]:
         """For each present factor, the most permissive target its mitigations accept in ``dimension``.
@@ -505,130 +472,37 @@ class Generator:
         return result
 
     # --------------------------------------------------------------- labels
-    def _labels(self, w: _Writer, family: Sequence[Configuration] | None, extra: Mapping[str, str]) -> None:
+    def _labels(self, w: Writer, family: Sequence[Configuration] | None, extra: Mapping[str, str]) -> None:
         """Labels for properties and for reading results per region of the state space."""
         w.comment("regions of the state space")
-        w.line('label "MISHAP" = MISHAP;')
-        w.line('label "SAFE" = !CE & !MISHAP;')
+        w.line(f'label "{names.MISHAP}" = MISHAP;')
+        w.line(f'label "{names.SAFE}" = !CE & !MISHAP;')
         w.line('label "ANYOCC" = OCE; // some critical event occurred (ground truth)')
         w.line('label "ANYREC" = RCE; // some critical event detected')
         w.line('label "ANY" = CE;')
-        w.line('label "FINAL" = CYCLEEND;')
-        w.line(f'label "final" = {self.risk.final}; // all tasks of the cycle done')
-        w.line('label "hazard" = RCE & !MISHAP; // the non-accident unsafe region')
+        w.line(f'label "{names.CYCLE_END}" = CYCLEEND;')
+        w.line(f'label "{names.FINISHED}" = {self.risk.final}; // all tasks of the cycle done')
+        w.line(f'label "{names.HAZARD}" = RCE & !MISHAP; // the non-accident unsafe region')
         for f in self.factors:
-            w.line(f'label "{f.name}" = CE_{f.name};')
-            w.line(f'label "RCE_{f.name}" = RCE_{f.name};')
+            w.line(f'label "{f.name}" = {names.detected(f)};')
+            w.line(f'label "{names.truth(f)}" = {names.truth(f)};')
         for name, formula in extra.items():
             w.line(f'label "{name}" = {formula};')
         w.line()
 
     def _family_values(self, family: Sequence[Configuration]) -> list[tuple[int, ...]]:
         """Distinct decision valuations of a family, in the order of first appearance."""
-        names = [CONTROLLER_ENABLE, *self.cell.decisions()]
+        decisions = [CONTROLLER_ENABLE, *self.cell.decisions()]
         seen: dict[tuple[int, ...], None] = {}
         for config in family:
-            seen.setdefault(tuple(config.value(n) for n in names), None)
+            seen.setdefault(tuple(config.value(n) for n in decisions), None)
         return list(seen)
 
-    # -------------------------------------------------------------- rewards
-    def _rewards(self, w: _Writer) -> None:
-        r = self.risk
-        rw = r.rewards
-        modes = r.safety_modes
-        for f in self.factors:
-            w.comment(f"risk of a {f.name} mishap when an action is performed while {f.name} is present")
-            w.line(f'rewards "risk_{f.name}"')
-            for action, weights in rw.actions.items():
-                exposure = weights.risk.get(f.name, 0)
-                if exposure == 0:
-                    continue
-                for mode in modes:
-                    factor = rw.mode_factors[mode][f.name]
-                    if factor == 0:
-                        continue
-                    guard = f"!CYCLEEND & (RCE_{f.name} | CE_{f.name}) & {SAFETY_MODE_VARIABLE}={mode}"
-                    w.reward(action, guard, f"{_fmt(factor)} * {_fmt(exposure)} * {_fmt(f.mishap.severity)}")
-            w.line("endrewards")
-            w.line()
-        w.comment("productivity of the process actions in the current safety mode")
-        w.line('rewards "prod"')
-        for action, weights in rw.actions.items():
-            if rw.levels[weights.prod] == 0:
-                continue
-            for mode in modes:
-                guard = _conj("!CYCLEEND", f"{weights.prod_guard.text}" if weights.prod_guard else "", f"{SAFETY_MODE_VARIABLE}={mode}")
-                w.reward(action, guard, f"{_fmt(rw.mode_factors[mode]['prod'])} * {weights.prod}")
-        w.line("endrewards")
-        w.line()
-        w.comment("expected severity of mishaps")
-        w.line('rewards "risk_sev"')
-        for f in self.factors:
-            for action in f.mishap.actions:
-                w.reward(action, f"{f.phase}!=mis & (CE_{f.name} | RCE_{f.name})", _fmt(f.mishap.severity))
-        w.line("endrewards")
-        w.line()
-        self._option_rewards(w, "disruption", "disruption of the process by an option")
-        self._controller_time(w)
-        self._option_rewards(w, "effort", "wear and tear, energy and maintenance effort of an option")
-        self._nuisance(w)
-
-    @staticmethod
-    def _option_commands(f: Factor, o: Option) -> list[str]:
-        """The actions that carry an option's disruption and effort: its mode switch and activity switch."""
-        labels = [f"si_{o.name}safmod"]
-        if o.event:
-            labels.append(f"s_{f.name}{o.event}")
-        return labels
-
-    @staticmethod
-    def _has_function_step(f: Factor, o: Option, resumption: bool) -> bool:
-        """Mitigations always have a safety-function step; a resumption has one if it switches a
-        safety function off that some mitigation of the factor switches on."""
-        return not resumption or bool(o.safety_function and any(m.safety_function for m in f.mitigations))
-
-    def _options(self) -> list[tuple[Factor, Option, bool]]:
-        return [(f, o, res) for f in self.factors for res, opts in ((False, f.mitigations), (True, f.resumptions)) for o in opts]
-
-    def _option_rewards(self, w: _Writer, kind: str, title: str) -> None:
-        w.comment(title)
-        w.line(f'rewards "{kind}"')
-        for f, o, _res in self._options():
-            if kind not in o.rewards:
-                continue
-            labels = [label for label in self._option_commands(f, o) if label in w.actions]
-            for label in labels:
-                w.reward(label, f"REWGUARD_{f.name}", f"({o.rewards[kind].text}) / {len(labels)}")
-        w.line("endrewards")
-        w.line()
-
-    def _nuisance(self, w: _Writer) -> None:
-        w.comment("nuisance to the operator, earned when an option's safety function acts")
-        w.line('rewards "nuisance"')
-        for f, o, res in self._options():
-            if "nuisance" in o.rewards and self._has_function_step(f, o, res):
-                w.reward(f"si_{o.name}fun", f"REWGUARD_{f.name}", f"({o.rewards['nuisance'].text}) / 1")
-        w.line("endrewards")
-        w.line()
-
-    def _controller_time(self, w: _Writer) -> None:
-        w.comment("up-time of the controller: one step per controller action of each option")
-        w.line('rewards "eff_ctr_time"')
-        step = _fmt(self.risk.rewards.controller_step)
-        for f, o, res in self._options():
-            labels = [f"si_{f.name}act", f"si_{f.name}mit", *self._option_commands(f, o)]
-            if self._has_function_step(f, o, res):
-                labels.append(f"si_{o.name}fun")
-            for label in labels:
-                w.reward(label, "true", step)
-        w.line("endrewards")
-        w.line()
-
     # --------------------------------------------------------------- family
-    def _family_init(self, w: _Writer, family: Sequence[Configuration]) -> None:
+    def _family_init(self, w: Writer, family: Sequence[Configuration]) -> None:
         decls = [f"{name}={init}" for name, _, init in self._declarations()]
-        names = [CONTROLLER_ENABLE, *self.cell.decisions()]
-        alternatives = ["(" + " & ".join(f"{n}={v}" for n, v in zip(names, values, strict=True)) + ")" for values in self._family_values(family)]
+        decisions = [CONTROLLER_ENABLE, *self.cell.decisions()]
+        alternatives = ["(" + " & ".join(f"{n}={v}" for n, v in zip(decisions, values, strict=True)) + ")" for values in self._family_values(family)]
         w.line("init")
         w.line("  " + " & ".join(decls))
         w.line("  & (" + "\n   | ".join(alternatives) + ")")

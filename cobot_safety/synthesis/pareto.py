@@ -39,6 +39,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 from pymoo.core.problem import Problem
 
+from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
 from cobot_safety.synthesis.check import Checker
 from cobot_safety.synthesis.design_space import all_configurations, describe, label
@@ -103,9 +104,8 @@ class _ConfigurationModel:
         model = generator.generate(setting, constants, configuration=config, open_parameters=True)
         self.built = build(model, parametric=True)
         suite = property_suite(cell, setting)
-        names = ["productivity", "disruption", "effort", "nuisance", "early_deadlock", *(f"risk_{f.name}" for f in cell.factors)]
-        self.names = names
-        self.properties = parse_properties(self.built, [suite[n] for n in names])
+        self.names = ["productivity", "disruption", "effort", "nuisance", "early_deadlock", *(names.risk(f.name) for f in cell.factors)]
+        self.properties = parse_properties(self.built, [suite[n] for n in self.names])
         self.instantiator = Instantiator(self.built) if self.built.model.collect_all_parameters() else None  # type: ignore[attr-defined]
         self.initial = int(self.built.model.initial_states[0])  # type: ignore[attr-defined]
 
@@ -119,7 +119,7 @@ class _ConfigurationModel:
 
 def _candidate(cell: Cell, config: Configuration, point: Mapping[str, float], v: Mapping[str, float]) -> Candidate:
     scaling = cell.risk.rewards.risk_scaling
-    factors = {f.name: v[f"risk_{f.name}"] for f in cell.factors}
+    factors = {f.name: v[names.risk(f.name)] for f in cell.factors}
     cost = v["disruption"] + v["effort"]
     ratio = v["productivity"] / cost if cost > 0 else math.inf
     return Candidate(
@@ -153,11 +153,11 @@ def choose(front: Sequence[Candidate]) -> Candidate | None:
 class _Formula6Problem(Problem):
     """Formula (6) for one configuration as a pymoo problem; remembers every candidate it evaluates."""
 
-    def __init__(self, cell: Cell, config: Configuration, model: _ConfigurationModel, names: list[str],
+    def __init__(self, cell: Cell, config: Configuration, model: _ConfigurationModel, params: list[str],
                  lows: np.ndarray, highs: np.ndarray, settings: SearchSettings, found: list[Candidate]) -> None:
-        self.cell, self.config, self.model, self.names, self.settings, self.found = cell, config, model, names, settings, found
+        self.cell, self.config, self.model, self.names, self.settings, self.found = cell, config, model, params, settings, found
         n_constr = int(settings.max_risk is not None) + int(settings.max_nuisance is not None)
-        super().__init__(n_var=len(names), n_obj=3, n_ieq_constr=n_constr, xl=lows, xu=highs)
+        super().__init__(n_var=len(params), n_obj=3, n_ieq_constr=n_constr, xl=lows, xu=highs)
 
     def _evaluate(self, x: np.ndarray, out: dict, *args: object, **kwargs: object) -> None:
         objs, constr = [], []
@@ -209,12 +209,12 @@ def search(
     open_params = {n: (p.low, p.high) for n, p in cell.process.parameters.items() if n not in constants}
     if not open_params:
         raise ValueError("every design parameter is fixed by --const; nothing to search")
-    names = list(open_params)
-    lows = np.array([open_params[n][0] for n in names])
-    highs = np.array([open_params[n][1] for n in names])
+    params = list(open_params)
+    lows = np.array([open_params[n][0] for n in params])
+    highs = np.array([open_params[n][1] for n in params])
     generator = Generator(cell)
     configs = all_configurations(cell, include_none=False)
-    centre = {n: float(v) for n, v in zip(names, (lows + highs) / 2, strict=True)}
+    centre = {n: float(v) for n, v in zip(params, (lows + highs) / 2, strict=True)}
     progress(f"checking the well-formedness constraints (Table 3) of {len(configs)} configurations")
     violations = well_formedness_violations(cell, setting, {**constants, **centre}, configs)
     candidates: list[Candidate] = []
@@ -227,7 +227,7 @@ def search(
         progress(f"[{index + 1}/{len(configs)}] {label(cell, config)}")
         model = _ConfigurationModel(cell, generator, setting, constants, config)
         found: list[Candidate] = []
-        problem = _Formula6Problem(cell, config, model, names, lows, highs, settings, found)
+        problem = _Formula6Problem(cell, config, model, params, lows, highs, settings, found)
         minimize(problem, NSGA2(pop_size=settings.population), ("n_gen", settings.generations),
                  seed=settings.seed + index, verbose=False)
         feasible = [c for c in found if (settings.max_risk is None or c.risk <= settings.max_risk)
@@ -247,7 +247,7 @@ def _row(c: Candidate) -> dict[str, object]:
     row.update(c.parameters)
     row.update(productivity=c.productivity, nuisance=c.nuisance, risk=c.risk, prod=c.prod,
                disruption=c.disruption, effort=c.effort)
-    row.update({f"risk_{k}": v for k, v in c.risk_factors.items()})
+    row.update({names.risk(k): v for k, v in c.risk_factors.items()})
     return row
 
 

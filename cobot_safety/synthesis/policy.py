@@ -23,14 +23,15 @@ import numpy as np
 
 from cobot_safety import __version__ as tool_version
 from cobot_safety.controller.table import Decision, PolicyTable
+from cobot_safety.model import names
 from cobot_safety.model.cell import TOKEN_VARIABLE, TURN_VARIABLE, Cell
 from cobot_safety.synthesis.design_space import describe
 from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator
 from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
 
 OBJECTIVES = {
-    "mishap": ('Pmin=? [ !"SAFE" U "MISHAP" ]', "min", "minimise the probability of a mishap before the cell is safe (Formula 3)"),
-    "finish": ('Pmax=? [ F "final" ]', "max", "maximise the probability of finishing the cycle"),
+    "mishap": (f'Pmin=? [ !"{names.SAFE}" U "{names.MISHAP}" ]', "min", "minimise the probability of a mishap before the cell is safe (Formula 3)"),
+    "finish": (f'Pmax=? [ F "{names.FINISHED}" ]', "max", "maximise the probability of finishing the cycle"),
 }
 TOLERANCE = 1e-9
 
@@ -65,15 +66,15 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
     monitored = list(cell.risk.interface.monitored)
     phases = [f.phase for f in cell.factors]
     controlled = set(cell.risk.interface.controlled)
-    names = [*monitored, *phases]
+    observed = [*monitored, *phases]
     allowed_changes = controlled | set(phases) | {TURN_VARIABLE, TOKEN_VARIABLE}
     all_vars = sorted(cell.state_variables())
     vals = {name: built.variable(name) for name in all_vars}
     turn = vals[TURN_VARIABLE]
     matrix = built.model.transition_matrix  # type: ignore[attr-defined]
     labeling = built.model.choice_labeling  # type: ignore[attr-defined]
-    order = _action_order(model)
-    at_turn = np.flatnonzero((turn == 0) & ~built.states_with("FINAL"))
+    order = {action: rank for rank, action in enumerate(model.actions)}
+    at_turn = np.flatnonzero((turn == 0) & ~built.states_with(names.CYCLE_END))
 
     table = PolicyTable(tuple(monitored), tuple(phases), tuple(cell.risk.interface.controlled), encodings(cell), {}, {})
     origin: dict[tuple[int, ...], int] = {}
@@ -110,14 +111,14 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
             tuple((n, changed[n]) for n in phases if n in changed),
             ends_turn=int(vals[TURN_VARIABLE][succ]) != 0,
         )
-        key = tuple(int(vals[n][state]) for n in names)
+        key = tuple(int(vals[n][state]) for n in observed)
         if key in table.entries and table.entries[key] != decision:
             other = origin[key]
             raise PolicyConflict(
                 "the controller cannot tell two states apart that need different decisions:\n"
                 f"  state {_describe(vals, other)} -> {table.entries[key].action}\n"
                 f"  state {_describe(vals, state)} -> {action}\n"
-                f"  both observe {dict(zip(names, key, strict=True))}"
+                f"  both observe {dict(zip(observed, key, strict=True))}"
             )
         table.entries[key] = decision
         origin.setdefault(key, state)
@@ -142,15 +143,6 @@ def _file_record(path: str) -> dict[str, str]:
     from pathlib import Path
 
     return {"file": Path(path).name, "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest()}
-
-
-def _action_order(model: GeneratedModel) -> dict[str, int]:
-    """Rank of each action by its first command in the generated model."""
-    order: dict[str, int] = {}
-    for line in model.text.splitlines():
-        if line.startswith("[") and "]" in line:
-            order.setdefault(line[1:line.index("]")], len(order))
-    return order
 
 
 def _describe(vals: Mapping[str, np.ndarray], state: int) -> str:
