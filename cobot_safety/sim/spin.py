@@ -67,12 +67,22 @@ def spin(nodes: Sequence[Any], stop: StopFlag, context: Any = None, until: Calla
 
 
 def flush(publishers: Sequence[Any], timeout_s: float = 2.0) -> None:
-    """Wait until reliable publishers' last messages are acknowledged (the process is about to end)."""
+    """Wait until reliable publishers' last messages are acknowledged (the process is about to end).
+
+    ``timeout_s`` bounds the whole flush, not each publisher: a node with many
+    publishers whose peers have already left would otherwise outlast the
+    launcher's grace period after SIGINT and be killed."""
+    import time
+
     from rclpy.duration import Duration
 
+    deadline = time.monotonic() + timeout_s
     for pub in publishers:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return
         try:
-            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+            pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9)))
         except Exception:  # noqa: BLE001 - best effort at shutdown; the peer may be gone
             pass
 
