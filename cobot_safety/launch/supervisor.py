@@ -25,6 +25,7 @@ EXIT_NODE_FAILED = 1
 EXIT_DISCOVERY_TIMEOUT = 3
 
 # Exit statuses that count as a clean stop once we asked a node to stop.
+DUMP_WAIT_S = 0.5  # for a stack dump to reach the output before SIGKILL
 _CLEAN_STOP_CODES = {0, -signal.SIGINT, -signal.SIGTERM, 128 + signal.SIGINT, 128 + signal.SIGTERM}
 
 
@@ -239,6 +240,12 @@ def _shutdown(
         alive = _wait_all(alive, timeout, stop, signals_before, options.poll_interval_s)
         if alive:
             log(f"{', '.join(c.name for c in alive)} still running {timeout:g} s after {sig.name}")
+    if alive:  # where they hang, in their own output, before they go
+        log(f"stacks of {', '.join(c.name for c in alive)} (SIGUSR1), then SIGKILL")
+        for child in alive:
+            child.send(signal.SIGUSR1)
+            stopped_by[child.name] = "SIGUSR1"
+        alive = _wait_all(alive, DUMP_WAIT_S, stop, signals_before, options.poll_interval_s)
     for child in alive:
         child.send(signal.SIGKILL)
         stopped_by[child.name] = "SIGKILL"

@@ -9,6 +9,7 @@ slices and checks a stop flag that our own signal handlers set.
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import json
 import signal
 import sys
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 SLICE_S = 0.02
+DUMP_SIGNAL = signal.SIGUSR1  # the launcher sends it before SIGKILL: every thread's stack to stderr
 
 
 class StopFlag:
@@ -28,9 +30,15 @@ class StopFlag:
         self.signal: int | None = None
 
     def install(self) -> None:
+        """Our handlers for SIGINT and SIGTERM, and a stack dump on SIGUSR1.
+
+        A process stuck in a C call (rclpy, DDS) never runs a Python signal
+        handler; faulthandler's dump is written from C, so the launcher can
+        show where a node hung before it kills it."""
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGINT, signal.SIGTERM):
                 signal.signal(sig, self._handle)
+            faulthandler.register(DUMP_SIGNAL, all_threads=True)
 
     def _handle(self, signum: int, _frame: object) -> None:
         self.signal = signum

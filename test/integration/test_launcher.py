@@ -116,6 +116,9 @@ def test_child_ignoring_sigint_and_sigterm_is_killed(ros_domain, ros_child_env) 
     assert code == 128 + signal.SIGTERM, run.text
     assert "stubborn (pid" in run.text and "killed by SIGKILL, stopped by SIGKILL" in run.text
     assert [name for name, pid in pids.items() if process_alive(pid)] == []
+    # before SIGKILL, the stacks of the node that hung, in its own output
+    assert "stacks of stubborn (SIGUSR1), then SIGKILL" in run.text
+    assert "most recent call first" in run.text and "stubborn_node.py" in run.text
 
 
 def test_bounded_run_that_ends_cleanly_exits_zero(ros_domain, ros_child_env) -> None:

@@ -1,7 +1,8 @@
-"""A node that ignores SIGINT and SIGTERM, so only SIGKILL stops it."""
+"""A node that ignores SIGINT and SIGTERM, so only SIGKILL stops it; on SIGUSR1 it dumps its stacks and goes on."""
 
 from __future__ import annotations
 
+import faulthandler
 import signal
 
 import rclpy
@@ -12,6 +13,7 @@ def main() -> None:
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     node = rclpy.create_node("stubborn_node")
     print("stubborn_node: ignoring SIGINT and SIGTERM", flush=True)
     rclpy.spin(node)
