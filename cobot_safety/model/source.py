@@ -80,6 +80,19 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _con
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
+def read_plain(path: Path) -> Any:
+    """A model file as plain dicts and lists, read like :func:`load_yaml` (YAML 1.2 booleans), for tools
+    that write model files of their own from it."""
+    def plain(value: Any) -> Any:
+        if isinstance(value, dict):
+            return {k: plain(v) for k, v in value.items()}
+        if isinstance(value, list):
+            return [plain(v) for v in value]
+        return value
+
+    return plain(yaml.load(Path(path).read_text(encoding="utf-8"), Loader=_LineLoader))  # noqa: S506 - SafeLoader subclass
+
+
 def load_yaml(path: Path) -> "Src":
     """Load a YAML model file, keeping locations; syntax errors become :class:`ModelError`."""
     name = str(path)
