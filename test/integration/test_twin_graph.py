@@ -128,7 +128,7 @@ def test_a_fault_ends_with_the_robot_stopped_and_nobody_hurt(fault, tmp_path, ro
     bag = tmp_path / "bag"
     done, s = run_graph("--fault", fault, "--sim-limit", "30", "--bag", str(bag), "--domain-id", str(ros_domain),
                         env=ros_child_env)
-    assert done.returncode == 0, done.stderr[-3000:]
+    assert done.returncode == 0, (s and {k: s.get(k) for k in ("ok", "reason", "lost", "killed")}, done.stderr[-3000:])
     assert s["accidents"] == [] and s["lost"] == {}
     node = fault.split(":")[1].split("@")[0]
     at = s["killed"][node] if fault.startswith("kill") else 8.0  # a kill lands when the runner sees the time pass
