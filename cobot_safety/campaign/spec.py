@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.model.source import ModelError, Src, load_yaml, resolve
+from cobot_safety.model.source import Src, load_yaml, resolve, shipped_or_file
 
 FORMAT = "cobot-campaign"
 PERSON_REGION = "hloc"  # the process model's operator location; each person of the twin is one
@@ -43,14 +43,7 @@ class Campaign:
 
 def campaign_path(name_or_file: str, folder: Path) -> Path:
     """'U' and 'MU' are the shipped campaigns; anything else is a file."""
-    shipped = folder / f"{name_or_file}.yaml"
-    if "/" not in name_or_file and not name_or_file.endswith(".yaml") and shipped.is_file():
-        return shipped
-    path = Path(name_or_file)
-    if not path.is_file():
-        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
-        raise ModelError(name_or_file, None, "--use-case", f"a shipped use case ({known}) or a campaign file", "no such file")
-    return path
+    return shipped_or_file(name_or_file, folder, "--use-case", "use case", "campaign")
 
 
 def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | None = None) -> Campaign:

@@ -80,6 +80,21 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _con
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
+def shipped_or_file(name_or_file: str, folder: Path, option: str, what: str, kind: str) -> Path:
+    """A shipped file of ``folder`` named without its extension (``U``), or else a path to a file.
+
+    ``option`` names the command-line option in the error, ``what`` the shipped things (use case)
+    and ``kind`` their files (campaign)."""
+    shipped = folder / f"{name_or_file}.yaml"
+    if "/" not in name_or_file and not name_or_file.endswith(".yaml") and shipped.is_file():
+        return shipped
+    path = Path(name_or_file)
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
+        raise ModelError(name_or_file, None, option, f"a shipped {what} ({known}) or a {kind} file", "no such file")
+    return path
+
+
 def read_plain(path: Path) -> Any:
     """A model file as plain dicts and lists, read like :func:`load_yaml` (YAML 1.2 booleans), for tools
     that write model files of their own from it."""

@@ -47,6 +47,27 @@ def parse_program(model: GeneratedModel) -> "stormpy.PrismProgram":
         os.unlink(path)
 
 
+def states_with(model: object, label: str) -> np.ndarray:
+    """Boolean mask of the states of a sparse model carrying ``label``."""
+    if not model.labeling.contains_label(label):  # type: ignore[attr-defined]
+        raise StormError(f"expected the model to have the label {label!r}, found none")
+    mask = np.zeros(model.nr_states, dtype=bool)  # type: ignore[attr-defined]
+    mask[list(model.labeling.get_states(label))] = True  # type: ignore[attr-defined]
+    return mask
+
+
+def builder_options(state_valuations: bool = True, choice_labels: bool = False) -> "stormpy.BuilderOptions":
+    """The full reachable state space with every label and reward model."""
+    options = stormpy.BuilderOptions()
+    options.set_build_all_labels()
+    options.set_build_all_reward_models()
+    if state_valuations:
+        options.set_build_state_valuations()
+    if choice_labels:
+        options.set_build_choice_labels()
+    return options
+
+
 @dataclass
 class Built:
     """A sparse model with the program it came from."""
@@ -61,10 +82,7 @@ class Built:
 
     def states_with(self, label: str) -> np.ndarray:
         """Boolean mask of the states carrying ``label``."""
-        bits = self.model.labeling.get_states(label)  # type: ignore[attr-defined]
-        mask = np.zeros(self.nr_states, dtype=bool)
-        mask[[i for i in bits]] = True
-        return mask
+        return states_with(self.model, label)
 
     def variable(self, name: str) -> np.ndarray:
         """The value of an integer state variable in every state."""
@@ -85,12 +103,7 @@ class Built:
 def build(model: GeneratedModel, parametric: bool = False, choice_labels: bool = False) -> Built:
     """Build the full reachable state space with all labels, rewards and state valuations."""
     program = parse_program(model)
-    options = stormpy.BuilderOptions()
-    options.set_build_all_labels()
-    options.set_build_all_reward_models()
-    options.set_build_state_valuations()
-    if choice_labels:
-        options.set_build_choice_labels()
+    options = builder_options(choice_labels=choice_labels)
     try:
         if parametric:
             sparse = stormpy.build_model[stormpy.RationalFunction](program, options=options)

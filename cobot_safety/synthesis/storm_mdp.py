@@ -30,7 +30,7 @@ import numpy as np
 import stormpy
 from stormpy.developer.storage import BitVector
 
-from cobot_safety.synthesis.storm import StormError
+from cobot_safety.synthesis.storm import StormError, builder_options, states_with
 
 ACCIDENT_FREE = 'Pmax=? [ !"SAFE" U ("ACCIDENT" & !"SAFE") ]'  # 1 - this = Pmin [!"ACCIDENT" W "SAFE"]
 FINISH = '"hFINAL_CUSTOM"'
@@ -94,22 +94,11 @@ class Mdp:
         return self._entries
 
 
-def _mask(model: object, label: str) -> np.ndarray:
-    out = np.zeros(model.nr_states, dtype=bool)  # type: ignore[attr-defined]
-    if model.labeling.contains_label(label):  # type: ignore[attr-defined]
-        out[list(model.labeling.get_states(label))] = True  # type: ignore[attr-defined]
-    return out
-
-
 def build_file(path: str) -> Mdp:
     """Parse and build a PRISM MDP with every label and reward model."""
     try:
         program = stormpy.parse_prism_program(str(path))
-        options = stormpy.BuilderOptions()
-        options.set_build_all_labels()
-        options.set_build_all_reward_models()
-        options.set_build_choice_labels()
-        model = stormpy.build_model(program, options=options)
+        model = stormpy.build_model(program, options=builder_options(state_valuations=False, choice_labels=True))
     except RuntimeError as exc:
         raise StormError(f"{path}: Storm could not build the model: {exc}") from None
     return Mdp(program, model)
@@ -132,7 +121,7 @@ def _values(mdp: Mdp, model: object, formula: str, scheduler: bool = False) -> t
 def figures(mdp: Mdp, model: object | None = None) -> ModelFigures:
     """Size, |Xi|, mishap freedom over Xi and the finishing probabilities of ``model`` (default: the MDP)."""
     model = mdp.model if model is None else model
-    region = _mask(model, "ANYREC") & ~_mask(model, "MISHAP")
+    region = states_with(model, "ANYREC") & ~states_with(model, "MISHAP")
     freedom = 1.0 - _values(mdp, model, ACCIDENT_FREE)[0][region]
     spread = Spread(float(freedom.min()), float(freedom.mean()), float(freedom.max())) if region.any() else None
     init = int(next(iter(model.initial_states)))  # type: ignore[attr-defined]

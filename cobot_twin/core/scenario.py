@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.model.source import ModelError, Src, load_yaml
+from cobot_safety.model.source import Src, load_yaml, shipped_or_file
 from cobot_twin.core.config import CellConfig
 
 CONDITIONS = ("robot_at_table", "robot_away_from_table", "welder_sparks", "part_at_right")
@@ -169,11 +169,4 @@ def load_scenario(path: Path, cell: CellConfig, constants: set[str]) -> Scenario
 
 def scenario_path(name_or_file: str, folder: Path) -> Path:
     """'U' and 'MU' are the shipped scenarios; anything else is a file."""
-    shipped = folder / f"{name_or_file}.yaml"
-    if "/" not in name_or_file and not name_or_file.endswith(".yaml") and shipped.is_file():
-        return shipped
-    path = Path(name_or_file)
-    if not path.is_file():
-        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
-        raise ModelError(name_or_file, None, "--scenario", f"a shipped scenario ({known}) or a scenario file", "no such file")
-    return path
+    return shipped_or_file(name_or_file, folder, "--scenario", "scenario", "scenario")

@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from cobot_safety.synthesis import storm_mdp
+from cobot_safety.synthesis.storm import StormError
 
 TOY = """mdp
 module m
@@ -99,3 +100,10 @@ def test_storm_readable_negation() -> None:
 def test_pareto_of_one_objective_is_refused(toy: storm_mdp.Mdp) -> None:
     with pytest.raises(ValueError, match="two objectives"):
         storm_mdp.pareto(toy, 'Pmax=? [ F "hFINAL_CUSTOM" ]')
+
+
+def test_a_model_without_the_region_labels_is_refused(tmp_path: Path) -> None:
+    path = tmp_path / "unlabelled.pm"
+    path.write_text(TOY.replace('label "ANYREC" = s=1;\n', ""))
+    with pytest.raises(StormError, match="ANYREC"):
+        storm_mdp.figures(storm_mdp.build_file(str(path)))
