@@ -1,4 +1,4 @@
-"""Command line: ``python -m cobot_safety.synthesis {evaluate,check,export-prism,pareto,policy}``.
+"""Command line: ``python -m cobot_safety.synthesis {evaluate,check,export-prism,pareto,policy,scale}``.
 
 Progress and warnings go to stderr; stdout carries only the result, so that
 it can be piped.  Exit status: 0 success, 1 a result the user asked to treat
@@ -179,6 +179,36 @@ def cmd_policy(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_scale(args: argparse.Namespace) -> int:
+    from cobot_safety.synthesis import scale, scale_report
+
+    source = scale.source_named(args.source, args.reference)
+    numbers = scale.chosen_numbers(source, _increments(args.increments))
+    out = Path(args.out)
+    scale_report.check_out(out)
+    _progress(f"Table 4 from the {source.name} increments ({source.note}) ...")
+    started = time.perf_counter()
+    rows = scale.table(source, numbers, progress=_progress)
+    seconds = time.perf_counter() - started
+    paths = scale_report.write(rows, out, source.name)
+    _progress(f"done in {seconds:.1f} s")
+    if args.json:
+        _emit({"source": source.name, "seconds": seconds, "files": {k: str(v) for k, v in paths.items()},
+               "rows": [scale.row_json(r) for r in rows]})
+    else:
+        sys.stdout.write(paths["table4.md"].read_text())
+    return 0
+
+
+def _increments(spec: str | None) -> tuple[int, ...] | None:
+    if spec is None:
+        return None
+    try:
+        return tuple(int(part) for part in spec.split(","))
+    except ValueError:
+        raise UsageError(f"--increments: expected numbers such as 1,2,7, found {spec!r}") from None
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="python -m cobot_safety.synthesis", description=__doc__.splitlines()[0])
     sub = top.add_subparsers(dest="command", required=True)
@@ -237,6 +267,16 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--objective", choices=("mishap", "finish"), default="mishap")
     p.add_argument("--out", required=True)
     p.set_defaults(run=cmd_policy)
+
+    p = sub.add_parser("scale", help="Table 4: the seven increments in the MDP setting (table4.csv, .md, .png)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--source", default="project", help="project (default: the project's increments) or reference "
+                   "(the author's YAP 0.7.1 files)")
+    p.add_argument("--reference", help="the hrc-increments reference folder (default: ../shared/reference/hrc-increments "
+                   "beside the checkout)")
+    p.add_argument("--increments", help="N,N,... (default: all)")
+    p.add_argument("--json", action="store_true", help="JSON summary on stdout")
+    p.set_defaults(run=cmd_scale)
     return top
 
 
