@@ -27,7 +27,11 @@ from cobot_safety.model.code import Origin
 from cobot_safety.model.risk import REWARD_KINDS, Factor, Option
 
 if TYPE_CHECKING:
+    from cobot_safety.model import concurrent_risk as concurrent
     from cobot_safety.model.cell import Cell
+
+    AnyFactor = Factor | concurrent.Factor  # the names below are shared by both controller designs
+    AnyOption = Option | concurrent.Option
 
 MITIGATION, RESUMPTION = "mit", "res"  # the two kinds of options, as they appear in names
 
@@ -41,27 +45,27 @@ def escalation(f: Factor) -> str:
     return f"{f.name}mishap"
 
 
-def detection(f: Factor) -> str:
+def detection(f: AnyFactor) -> str:
     """The controller detects ``f``: phase inact/mit/res -> act."""
     return f"si_{f.name}act"
 
 
-def mitigated(f: Factor) -> str:
+def mitigated(f: AnyFactor) -> str:
     """The causal factor of ``f`` is gone: phase mit2 -> mit."""
     return f"si_{f.name}mit"
 
 
-def mode_switch(f: Factor, o: Option) -> str:
+def mode_switch(f: AnyFactor, o: AnyOption) -> str:
     """An option's safety-mode switch (mitigation step 1, resumption step 2)."""
     return f"si_{o.name}safmod"
 
 
-def safety_function(f: Factor, o: Option) -> str:
+def safety_function(f: AnyFactor, o: AnyOption) -> str:
     """An option's safety-function step (mitigation step 3, resumption step 1)."""
     return f"si_{o.name}fun"
 
 
-def activity_switch(f: Factor, o: Option) -> str:
+def activity_switch(f: AnyFactor, o: AnyOption) -> str:
     """An option's activity switch (mitigation step 2, resumption step 3); only for options with an event."""
     if not o.event:
         raise ValueError(f"option {o.name} of {f.name} has no event and so no activity switch")
@@ -82,17 +86,17 @@ def option_actions(f: Factor, o: Option) -> list[str]:
 GLOBAL_FORMULAS = ("OCE", "RCE", "CE", "MISHAP", "ACCIDENT", "CYCLEEND", "TURN_S", "OK_S")
 
 
-def detected(f: Factor) -> str:
+def detected(f: AnyFactor) -> str:
     """Formula: the controller's detection condition CE_f."""
     return f"CE_{f.name}"
 
 
-def truth(f: Factor) -> str:
+def truth(f: AnyFactor) -> str:
     """Formula: the ground truth RCE_f."""
     return f"RCE_{f.name}"
 
 
-def mitigation_allowed(f: Factor) -> str:
+def mitigation_allowed(f: AnyFactor) -> str:
     """Formula: no factor whose mitigation prevents ``f``'s is mitigated."""
     return f"MCE_{f.name}"
 
@@ -102,7 +106,7 @@ def mishap_probability(f: Factor) -> str:
     return f"prMis{f.name}"
 
 
-def reward_guard(f: Factor) -> str:
+def reward_guard(f: AnyFactor) -> str:
     """Formula: ``f`` is being handled, so its options earn their rewards."""
     return f"REWGUARD_{f.name}"
 
@@ -211,3 +215,36 @@ def check_distinct(cell: Cell) -> None:
                 f"{name!r} both for {first} and for {meaning}",
             )
 
+
+
+# ------------------------------------------- the multi-event-concurrent design
+# Its controller reuses the action and formula names above (detection, mitigated,
+# mode_switch, safety_function, activity_switch; detected, truth, mitigation_allowed,
+# reward_guard).  What only it has is named here.
+
+OCCURRENCE, DETECTION, CRITICAL = "OCE", "RCE", "CE"  # formulas: any factor occurs / is detected / either
+MISHAP_FORMULA, ACCIDENT_FORMULA, CYCLE_END_FORMULA = "MISHAP", "ACCIDENT", "CYCLEEND"
+SAFETY_MODE = "safmod"  # the controller's safety-mode variable
+CONTROLLER_MODULE = "safetyCtr"
+ANY_OCCURRENCE, ANY_DETECTION, ANY_CRITICAL = "ANYOCC", "ANYREC", "ANY"  # labels of OCE, RCE, CE
+ACCIDENT = "ACCIDENT"  # label: some factor with mitigation options reached its mishap
+POTENTIAL = "potential"  # reward structures of the concurrent design
+PLANT_TIME = "eff_plant_time"
+RISK_LEVEL = "risk_level"
+DISRUPTION_TIME = "disruption_time"
+DISRUPTION_AGENTS = "disruption_ag"
+
+
+def phase(f: AnyFactor) -> str:
+    """The variable that holds ``f``'s phase."""
+    return f"{f.name}p"
+
+
+def activity_variable(module: str) -> str:
+    """The activity variable of an actor module: its first letter, then ``act`` (the original tool's naming)."""
+    return f"{module[0]}act"
+
+
+def factor_label(f: AnyFactor) -> str:
+    """The label of the controller's detection of ``f`` (the formula :func:`detected`)."""
+    return f.name

@@ -169,7 +169,8 @@ class Src:
         self.mapping()
         if key not in self.value:
             raise ModelError(self.file, self.line, self._child_path(key), "this field to be present", "no such field")
-        return Src(self.value[key], self.file, self._child_path(key), self.value.lines.get(key, self.line))
+        file = getattr(self.value, "files", {}).get(key, self.file)  # a merged document (extends) mixes files
+        return Src(self.value[key], file, self._child_path(key), self.value.lines.get(key, self.line))
 
     def get(self, key: str, default: Any = _MISSING) -> "Src | None":
         self.mapping()
@@ -190,7 +191,7 @@ class Src:
         for key in self.value:
             if key not in allowed:
                 raise ModelError(
-                    self.file, self.value.lines.get(key, self.line), self._child_path(key),
+                    getattr(self.value, "files", {}).get(key, self.file), self.value.lines.get(key, self.line), self._child_path(key),
                     "one of the fields " + ", ".join(allowed), f"unknown field {key!r}",
                 )
         return self
@@ -200,8 +201,9 @@ class Src:
         if not isinstance(self.value, list):
             raise self.fail(expected)
         lines = getattr(self.value, "lines", [])
+        files = getattr(self.value, "files", [])
         return [
-            Src(item, self.file, self._child_path(i), lines[i] if i < len(lines) else self.line)
+            Src(item, files[i] if i < len(files) else self.file, self._child_path(i), lines[i] if i < len(lines) else self.line)
             for i, item in enumerate(self.value)
         ]
 
