@@ -109,7 +109,7 @@ def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
     cycle = f"cycle at {s['cycle_time']:.1f} s" if s.get("cycle_time") else "cycle not completed"
     accidents = len(s.get("accidents") or [])
     head = (f"<div class='test' id='test{r['test']}'><b>Test {r['test']}</b> <span class='{r['status']}'>{r['status']}</span>"
-            f" — seed {r['seed']}; waits {escape(waits)}; {cycle}; {accidents} accident(s); "
+            f" — {escape(r.get('scenario', ''))}, seed {r['seed']}; waits {escape(waits)}; {cycle}; {accidents} accident(s); "
             f"<code>{escape(r['command'])}</code>")
     body = ""
     if r.get("timeline"):

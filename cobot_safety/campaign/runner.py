@@ -42,7 +42,7 @@ def combo_key(combo: Combo) -> str:
 
 
 def run_command(plan: Plan, vector: TestVector, folder: Path) -> list[str]:
-    args = ["-m", "cobot_safety.run_graph", "--json", "--verify", "--scenario", plan.scenario,
+    args = ["-m", "cobot_safety.run_graph", "--json", "--verify", "--scenario", plan.scenarios[vector.variant],
             "--waits", ",".join(f"{w:g}" for w in vector.waits), "--seed", str(vector.seed), "--bag", str(folder / "bag")]
     if plan.controller != "default":
         args += ["--controller", plan.controller]
@@ -103,6 +103,7 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
     wall = time.perf_counter() - started
     result: dict[str, Any] = {
         "test": vector.index, "vector": asdict(vector), "waits": dict(zip(plan.wait_names, vector.waits, strict=True)),
+        "scenario": Path(plan.scenarios[vector.variant]).name,
         "seed": vector.seed, "command": shlex.join(["python", *command[1:]]), "rerun": rerun, "exit_code": exit_code,
         "seconds": {"test": round(wall, 3)}, "failures": [], "shown": {}, "error": None}
     summary = _summary(stdout)

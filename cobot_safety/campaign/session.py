@@ -57,7 +57,7 @@ class Session:
         vectors = tuple(draw(campaign, tests, seed))
         from cobot_safety.verify.run import DEFAULT_PROPERTIES
 
-        plan = Plan(campaign.name, campaign.file, sha256(campaign.file), str(campaign.scenario), campaign.wait_names,
+        plan = Plan(campaign.name, campaign.file, sha256(campaign.file), tuple(str(f) for f in campaign.scenarios), campaign.wait_names,
                     seed, run_controller, table_hash, sha256(folder.joinpath(*DEFAULT_PROPERTIES)), compose, snapshots,
                     vectors)
         todo, done = prepare(out, plan)
@@ -86,7 +86,7 @@ class Session:
         report = self.out / "report.html"
         table_name = self.table.name if self.plan.controller not in BASELINES else f"{self.table.name} (the shipped controller)"
         parameters = {"use case": f"{self.campaign.name} ({Path(self.campaign.file).name})",
-                      "scenario": Path(self.plan.scenario).name, "controller": self.plan.controller,
+                      "scenario": _variants(self.campaign, results), "controller": self.plan.controller,
                       "campaign seed": str(self.plan.seed), "composed": str(self.plan.compose),
                       "test vector": f"{', '.join(self.campaign.wait_names)}: uniform with sum {self.campaign.total:g} s",
                       "wall time of this run": f"{wall:.0f} s"}
@@ -122,3 +122,11 @@ def _seconds(results: list[dict[str, Any]]) -> dict[str, float]:
         return round(sum(values) / len(values), 3) if values else 0.0
 
     return {"test": mean("test"), "run": mean("run"), "verify": mean("verify")}
+
+
+def _variants(campaign: Campaign, results: list[dict[str, Any]]) -> str:
+    """The scenario, or each variant with its weight and how many tests ran it."""
+    if len(campaign.scenarios) == 1:
+        return campaign.scenarios[0].name
+    ran = [sum(1 for r in results if r.get("scenario") == f.name) for f in campaign.scenarios]
+    return "; ".join(f"{f.name} (weight {w:.2f}, {n} tests)" for f, w, n in zip(campaign.scenarios, campaign.weights, ran, strict=True))

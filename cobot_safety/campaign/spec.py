@@ -1,8 +1,11 @@
-"""A use case's campaign (config/campaigns/<name>.yaml): its scenario, test vectors and situations.
+"""A use case's campaign (config/campaigns/<name>.yaml): its scenarios, test vectors and situations.
 
 The test vector is the scenario's named waits, drawn uniformly with their sum
 fixed (paper Sec. 6.3: the operator completes the use case in under 20 s),
-each wait optionally bounded.  The situations are the value combinations the
+each wait optionally bounded.  A use case may come in variants, scenarios
+with the same named waits in which the operator makes another of the choices
+the process model leaves open (when to visit the weld spot, say); each test
+then draws its variant, with the given weights, from the campaign seed.  The situations are the value combinations the
 coverage is measured over: pairs of variables and single variables, in named
 groups (walking to the welder, reaching across the workbench), plus every
 phase of every factor.
@@ -15,6 +18,7 @@ from pathlib import Path
 
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import Src, load_yaml, resolve, shipped_or_file
+from cobot_safety.paths import config_dir
 
 FORMAT = "cobot-campaign"
 PERSON_REGION = "hloc"  # the process model's operator location; each person of the twin is one
@@ -30,7 +34,8 @@ class Group:
 class Campaign:
     file: str
     name: str
-    scenario: Path
+    scenarios: tuple[Path, ...]  # the use case's variants (one, or several with the same waits)
+    weights: tuple[float, ...]  # how often each variant is drawn, summing to 1
     wait_names: tuple[str, ...]  # the scenario's waits, in its order: the vector's order
     total: float
     lower: tuple[float, ...]
@@ -54,15 +59,13 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
         raise doc["format"].fail(repr(FORMAT))
     if doc["version"].value != 1:
         raise doc["version"].fail("1")
-    scenario = resolve(doc["scenario"], doc["scenario"].text("a scenario file, relative to this file"))
-    if not scenario.is_file():
-        raise doc["scenario"].fail("a scenario file, relative to this file", f"{doc['scenario'].value!r}: no such file")
+    scenarios, weights = _scenarios(doc["scenario"])
     if scenario_waits is None:
-        from cobot_twin.core.config import load_cell_config
-        from cobot_twin.core.scenario import load_scenario
-
-        geometry = load_cell_config(Path(path).parents[1] / "cell.yaml")
-        scenario_waits = load_scenario(scenario, geometry, set(cell.process.constants)).waits
+        scenario_waits = _waits(scenarios[0], cell)
+        for item, other in zip(_items(doc["scenario"])[1:], scenarios[1:], strict=True):
+            if tuple(_waits(other, cell)) != tuple(scenario_waits):
+                raise item.fail(f"a variant with the named waits of {scenarios[0].name} ({', '.join(scenario_waits)})",
+                                f"{other.name} with {', '.join(_waits(other, cell)) or 'none'}")
     names = tuple(scenario_waits)
     if not names:
         raise doc["scenario"].fail("a scenario with named waits (the test vector)", "none")
@@ -87,7 +90,44 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
             raise other["version"].fail("1")
         situations = other["groups"]
     groups = _groups(situations, set(cell.state_variables()))
-    return Campaign(str(path), doc["name"].name(), scenario, names, total, lower, upper, groups)
+    return Campaign(str(path), doc["name"].name(), scenarios, weights, names, total, lower, upper, groups)
+
+
+def _items(doc: Src) -> list[Src]:
+    return doc.seq("a scenario file or a list of variants") if isinstance(doc.value, list) else [doc]
+
+
+def _scenarios(doc: Src) -> tuple[tuple[Path, ...], tuple[float, ...]]:
+    """``scenario: FILE``, or ``scenario: [{file: FILE, weight: W}, ...]`` for a use case's variants."""
+    files, weights = [], []
+    for item in _items(doc):
+        if isinstance(item.value, dict):
+            item.only("file", "weight")
+            weight = item["weight"].number() if item.has("weight") else 1.0
+            if weight <= 0:
+                raise item["weight"].fail("a weight > 0", repr(item["weight"].value))
+            item = item["file"]
+        else:
+            weight = 1.0
+        scenario = resolve(item, item.text("a scenario file, relative to this file"))
+        if not scenario.is_file():
+            raise item.fail("a scenario file, relative to this file", f"{item.value!r}: no such file")
+        if scenario in files:
+            raise item.fail("each variant once", f"{item.value!r} again")
+        files.append(scenario)
+        weights.append(weight)
+    if not files:
+        raise doc.fail("a scenario file or a list of variants", "an empty list")
+    return tuple(files), tuple(w / sum(weights) for w in weights)
+
+
+def _waits(scenario: Path, cell: Cell) -> dict[str, float]:
+    """A scenario's named waits, read against the cell's geometry (what run_graph will run it in)."""
+    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.scenario import load_scenario
+
+    geometry = load_cell_config(config_dir() / "cell.yaml")
+    return load_scenario(scenario, geometry, set(cell.process.constants)).waits
 
 
 def _groups(doc: Src, variables: set[str]) -> tuple[Group, ...]:

@@ -40,7 +40,7 @@ class Plan:
     use_case: str
     campaign_file: str
     campaign_sha256: str
-    scenario: str
+    scenarios: tuple[str, ...]  # the use case's variants; a test vector says which it runs
     wait_names: tuple[str, ...]
     seed: int
     controller: str  # a policy table's path, "none" or "always-stop"

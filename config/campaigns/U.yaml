@@ -5,11 +5,19 @@
 # their sum fixed, so that the operator's part takes well under 20 s plus the
 # walking.  The situations are the value combinations whose coverage the
 # campaign measures, counted only where the model can reach them.
+#
+# U comes in two variants.  In most tests the operator walks up to the welder
+# while it welds (HS, then HC); in the others the operator waits in the cell
+# until the robot is back at the table and visits the weld spot then.  The
+# model reaches both orders; only the second shows the robot at the table with
+# the operator at the weld spot.
 format: cobot-campaign
 version: 1
 name: U
 description: the operator reaches across the workbench and walks to the spot welder, with random waits
-scenario: ../scenarios/U.yaml
+scenario:
+  - {file: ../scenarios/U.yaml, weight: 3}
+  - {file: ../scenarios/U_late.yaml, weight: 1}
 vector:
   total: 19.0                 # seconds, the sum of the four waits (below 20 s, as in the paper)
   lower: {at_welder: 0.5}     # long enough to be seen at the welder

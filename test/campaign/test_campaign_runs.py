@@ -75,9 +75,9 @@ def test_the_misuse_case_fails_and_names_the_second_operator_and_the_welder(tmp_
 
 
 def test_compare_puts_the_controllers_side_by_side(tmp_path, env) -> None:
-    # seed 15's first vector keeps the operator at the bench for 11 s before placing the part, so without a
+    # seed 26's first vector (variant U) keeps the operator at the bench for 10 s before placing the part, so without a
     # controller the robot welds just as the operator walks up: most vectors have none finish before that
-    done, s = campaign("compare", "--tests", 1, "--seed", 15, "--out", tmp_path / "cmp", "--compose", env=env)
+    done, s = campaign("compare", "--tests", 1, "--seed", 26, "--out", tmp_path / "cmp", "--compose", env=env)
     assert done.returncode == 0, done.stdout + done.stderr[-3000:]
     assert s is not None and s["ok"] and all(s["checks"].values())
     c = s["controllers"]

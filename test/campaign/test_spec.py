@@ -57,3 +57,41 @@ def test_a_missing_scenario_is_named(tmp_path, cell) -> None:
 def test_an_unknown_use_case_lists_the_shipped_ones(tmp_path) -> None:
     with pytest.raises(ModelError, match=r"a shipped use case \(MU, U, U_timed\) or a campaign file"):
         campaign_path("V", config_dir() / "campaigns")
+
+
+def test_the_variants_of_a_use_case_have_weights_that_sum_to_one(cell) -> None:
+    c = load_campaign(config_dir() / "campaigns" / "U.yaml", cell)
+    assert [p.name for p in c.scenarios] == ["U.yaml", "U_late.yaml"]
+    assert c.weights == pytest.approx((0.75, 0.25))
+
+
+def variants(tmp_path: Path, entries: str, late_waits: str | None) -> Path:
+    scenarios = config_dir() / "scenarios"
+    u = (scenarios / "U.yaml").read_text()
+    (tmp_path / "one.yaml").write_text(u)
+    (tmp_path / "two.yaml").write_text(u if late_waits is None else u.replace(
+        u[u.index("waits:"):u.index("operators:")], "waits:\n  " + late_waits + "\n"))
+    path = tmp_path / "campaign.yaml"
+    path.write_text("format: cobot-campaign\nversion: 1\nname: T\nscenario:\n" + entries
+                    + "vector: {total: 10}\n" + GOOD_SITUATIONS)
+    return path
+
+
+EXTRA = "enter_workbench: 1\n  at_workbench: 3\n  enter_cell: 1.5\n  at_welder: 4\n  extra: 1"
+
+
+@pytest.mark.parametrize(("entries", "waits", "line", "says"), [
+    ("  - {file: one.yaml, weight: 3}\n  - {file: two.yaml}\n", EXTRA, 6,
+     "a variant with the named waits of one.yaml (enter_workbench, at_workbench, enter_cell, at_welder), "
+     "found two.yaml with enter_workbench, at_workbench, enter_cell, at_welder, extra"),
+    ("  - {file: one.yaml, weight: 0}\n", None, 5, "a weight > 0"),
+    ("  - one.yaml\n  - one.yaml\n", None, 6, "each variant once"),
+    ("  - {file: three.yaml}\n", None, 5, "'three.yaml': no such file"),
+    ("  - {file: one.yaml, share: 2}\n", None, 5, "share"),
+    ("  []\n", None, 4, "an empty list"),
+])
+def test_a_bad_variant_is_named(tmp_path, cell, entries, waits, line, says) -> None:
+    path = variants(tmp_path, entries, waits)
+    with pytest.raises(ModelError) as err:
+        load_campaign(path, cell)
+    assert f"{path}:{line}" in str(err.value) and says in str(err.value), str(err.value)

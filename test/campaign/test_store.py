@@ -12,7 +12,7 @@ from cobot_safety.campaign.vectors import draw
 
 
 def plan(campaign, tests: int = 3, **changes) -> Plan:
-    base = Plan("U", campaign.file, "c0ffee", str(campaign.scenario), campaign.wait_names, 5, "default", "beef", "f00d",
+    base = Plan("U", campaign.file, "c0ffee", tuple(map(str, campaign.scenarios)), campaign.wait_names, 5, "default", "beef", "f00d",
                 True, False, tuple(draw(campaign, tests, 5)))
     return replace(base, **changes)
 
@@ -21,7 +21,8 @@ def finish(out, vector) -> None:
     folder = folder_of(out, vector.index)
     folder.mkdir(parents=True)
     (folder / RESULT).write_text(json.dumps({"test": vector.index, "vector": {"index": vector.index, "seed": vector.seed,
-                                                                              "waits": list(vector.waits)}}))
+                                                                              "waits": list(vector.waits),
+                                                                              "variant": vector.variant}}))
 
 
 def test_a_restart_skips_finished_tests_and_clears_interrupted_ones(tmp_path, campaign_u) -> None:
