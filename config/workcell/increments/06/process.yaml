@@ -1,0 +1,4 @@
+# Increment 06: the process of 04, unchanged.
+format: cobot-concurrent-process-model
+version: 1
+extends: ../04/process.yaml
