@@ -95,11 +95,11 @@ def markdown_text(rows: Sequence[Row], source: str) -> str:
         d, f = row.description, row.figures
         cells = [f"{row.number:02d}", label, f"{_count(d.options)}/{_count(d.constraints)}", _count(d.risk_states),
                  f"{row.generation_seconds * 1000:.1f}", f"{row.build_seconds:.2f}", spread(f.mishap_freedom),
-                 str(f.unsafe_region), f"{f.states:,}/{f.transitions:,}"]
+                 f"{f.unsafe_region:,}", f"{f.states:,}/{f.transitions:,}"]
         by_name = {q.query: q for q in row.queries}
         for name in QUERY_NAMES:
             q = by_name.get(name)
-            cells += ["–"] * 3 if q is None else [spread(q.mishap_freedom), str(q.unsafe_region), f"{q.seconds:.2f}"]
+            cells += ["–"] * 3 if q is None else [spread(q.mishap_freedom), f"{q.unsafe_region:,}", f"{q.seconds:.2f}"]
         lines.append("| " + " | ".join(cells) + " |")
     total = sum(r.seconds for r in rows)
     lines += ["", f"Source: {source}. P¬A: mishap freedom [min, mean, max] over Ξ (the F-unsafe states, ANYREC and "

@@ -142,7 +142,7 @@ def test_project_source_without_the_increments_says_so(capsys: pytest.CaptureFix
 
 def check_row_01(row: dict) -> None:
     figures = row["figures"]
-    assert row["number"] == 1 and row["description"]["factors"] == ["HC"]
+    assert row["number"] == 1 and list(row["description"]["factors"]) == ["HC"]
     assert figures["states"] > 0 and 0 < figures["unsafe_region"] <= figures["states"]
     assert [q["query"] for q in row["queries"]] == ["a", "b", "c"]
     for q in row["queries"]:
@@ -179,3 +179,16 @@ def test_out_must_be_or_become_a_folder(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="expected a folder to write to, found a file"):
         scale_report.check_out(tmp_path / "file" / "sub")
     assert not (tmp_path / "a").exists()
+
+
+@needs_reference
+@pytest.mark.skipif(not HAVE_INCREMENTS, reason="cobot_safety.synthesis.increments does not exist yet")
+def test_project_and_reference_agree_on_increment_01() -> None:
+    (project,) = scale.table(scale.project_source(), [1])
+    (reference,) = scale.table(scale.reference_source(REFERENCE), [1])
+    assert project.figures == reference.figures  # size, |Xi|, mishap freedom, finishing: exactly
+    assert project.description.factors == reference.description.factors
+    assert project.description.options == reference.description.options
+    for p, r in zip(project.queries, reference.queries, strict=True):
+        assert len(p.pareto) == len(r.pareto)
+        assert p.achieved == pytest.approx(r.achieved, rel=1e-6)
