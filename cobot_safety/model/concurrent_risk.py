@@ -85,6 +85,7 @@ class Factor:
     detector: Detector | None
     mitigations: tuple[Option, ...]
     resumptions: tuple[Option, ...]
+    alleviations: tuple[Option, ...]  # options that soften an accident's consequences: only controller time so far
     escalation: Escalation | None
     severity: float
     mishap: bool  # an accident: its activation itself ends the cycle
@@ -176,8 +177,8 @@ def _option_list(src: Src, options: dict[str, Option], kind: str) -> tuple[Optio
 
 def _factor(src: Src, names: tuple[str, ...], detectors: dict[str, Detector], options: dict[str, Option],
             places: set[str], accidents: set[str]) -> Factor:
-    src.only("name", "description", "relevant_in", "guard", "detector", "mitigations", "resumptions", "escalation",
-             "severity", "mishap", "requires", "requires_n_of", "prevents", "prevents_mit", "mit_prevents_mit",
+    src.only("name", "description", "relevant_in", "guard", "detector", "mitigations", "resumptions", "alleviations",
+             "escalation", "severity", "mishap", "requires", "requires_n_of", "prevents", "prevents_mit", "mit_prevents_mit",
              "excludes", "resumption_risk_states")
     name = src["name"].name()
     others = tuple(n for n in names if n != name)
@@ -209,7 +210,7 @@ def _factor(src: Src, names: tuple[str, ...], detectors: dict[str, Detector], op
     return Factor(
         name, src.get("description", "").text(), tuple(src["relevant_in"].names()),
         parse_code(src["guard"], "a ground-truth guard"), detector, _option_list(src, options, "mitigations"),
-        resumptions, escalation, src["severity"].number(), mishap, parse_dependencies(src, set(others)), states,
+        resumptions, _option_list(src, options, "alleviations"), escalation, src["severity"].number(), mishap, parse_dependencies(src, set(others)), states,
         origin_of(src),
     )
 

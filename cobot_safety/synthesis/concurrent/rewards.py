@@ -86,7 +86,7 @@ def _controller(model: ConcurrentRiskModel, have: set[str]) -> list[str]:
     step = "micro" if "micro" in model.reward_constants else "1"
     ctr = []
     for f in with_options(model):
-        for o in _options(f):
+        for o in (*_options(f), *f.alleviations):
             acts = [*_option_actions(f, o, have), names.safety_function(f, o), names.detection(f), names.mitigated(f)]
             ctr += [f"[{a}] true : 1.0 * {step};" for a in acts if a in have]
     out += _structure(names.CONTROLLER_TIME, ctr)

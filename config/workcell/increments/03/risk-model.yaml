@@ -20,6 +20,7 @@ options:
     event: WSres
     guard: "!hST_HOinSGA"
     target: {activity: welding, safety_mode: normal}
+  WSall: {description: alleviation of the consequences (declared without effect on the plant)}
 
 factors:
   - name: WS
@@ -31,5 +32,6 @@ factors:
     detector: WSdet
     mitigations: [WSmit]
     resumptions: [WSres]
+    alleviations: [WSall]  # counts only in the controller's time
     escalation: {actions: [h_approachWeldSpot], probability: 0.01}
     severity: 5

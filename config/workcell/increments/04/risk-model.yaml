@@ -47,6 +47,8 @@ options:
     target: {safety_mode: normal}
 
 factors:
+  - name: WS
+    alleviations: null  # no longer declared
   - name: HC
     prevents: [HRW]
     mit_prevents_mit: [HS, HRW]
