@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.code import Code, Origin, origin_of, parse_code
+from cobot_safety.model.concurrent_check import check_names
 from cobot_safety.model.concurrent_process import (
     ConcurrentProcess,
     Variable,
@@ -284,7 +285,9 @@ def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
             risk[factor] = value_code(value, "a risk weight")
         guard = value_code(item["guard"], "a guard") if item.has("guard") else None
         actions[action] = ActionWeights(guard, value_code(item["prod"]), value_code(item["plant_time"]), risk)
-    return ConcurrentRiskModel(
+    model = ConcurrentRiskModel(
         doc["name"].text(), str(path), process, start, activities, modes, predicates,
         final, tuple(actors), controller_variables, constants, actions, tuple(factors),
     )
+    check_names(model)
+    return model

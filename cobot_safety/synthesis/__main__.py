@@ -30,6 +30,7 @@ from cobot_safety.synthesis.policy import PolicyConflict
 from cobot_safety.synthesis.storm import StormError
 
 DEFAULT_MODEL = ("workcell", "risk-model.yaml")
+TURN_BASED, CONCURRENT = "turn-based", "multi-event-concurrent"  # the controller designs export-prism writes
 
 
 def _progress(message: str) -> None:
@@ -102,9 +103,40 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 1 if args.strict and not all(r.passed for r in reports) else 0
 
 
+def _export_concurrent(args: argparse.Namespace) -> int:
+    """The multi-event-concurrent design: an MDP whose options are the scheduler's, so nothing to fix."""
+    import hashlib
+
+    from cobot_safety.model.concurrent_risk import load_concurrent_risk
+    from cobot_safety.synthesis.concurrent.generator import generate
+    from cobot_safety.synthesis.increments import NUMBERS
+    from cobot_safety.synthesis.increments import path as increment_path
+
+    for option, value in (("--controller", args.controller), ("--const", args.const)):
+        if value:
+            raise UsageError(f"{option}: the {CONCURRENT} design leaves every option to the MDP's scheduler; "
+                             f"expected no {option}, found {value!r}")
+    if args.setting != "mdp":
+        raise UsageError(f"--setting: the {CONCURRENT} design is an MDP; expected mdp, found {args.setting}")
+    path = Path(args.model) if args.model else increment_path(NUMBERS[-1])
+    if not path.exists():
+        raise UsageError(f"--model: expected a concurrent risk model file, found no file at {path}")
+    text = generate(load_concurrent_risk(path))
+    out = Path(args.out)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(out)
+    commands = sum(1 for line in text.splitlines() if line.startswith("[") and " -> " in line)
+    _emit({"written": str(out), "design": CONCURRENT, "setting": "mdp", "commands": commands,
+           "sha256": hashlib.sha256(text.encode()).hexdigest()})
+    return 0
+
+
 def cmd_export(args: argparse.Namespace) -> int:
     from cobot_safety.synthesis.generator import Generator
 
+    if args.design == CONCURRENT:
+        return _export_concurrent(args)
     cell = _cell(args)
     constants = parse_constants(cell, args.const)
     if args.controller is None and args.setting == "mdp":
@@ -246,6 +278,9 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("export-prism", help="write the PRISM-language model")
     common(p)
     controller(p, with_all=False)
+    p.add_argument("--design", choices=(TURN_BASED, CONCURRENT), default=TURN_BASED,
+                   help=f"controller design (default {TURN_BASED}); {CONCURRENT} reads a concurrent risk model "
+                        "(default: the last Table 4 increment) and leaves the options to the MDP's scheduler")
     p.add_argument("--out", required=True)
     p.set_defaults(run=cmd_export)
 

@@ -1,0 +1,64 @@
+"""Every name a guard, update or weight of a concurrent model uses must exist.
+
+PRISM would reject an unknown name too, but against a generated line the
+engineer never wrote; this check names the model file, line and field.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from cobot_safety.model import names
+from cobot_safety.model.code import Code
+from cobot_safety.model.risk import PHASES
+
+if TYPE_CHECKING:
+    from cobot_safety.model.concurrent_risk import (
+        ConcurrentRiskModel,  # which calls this check on loading
+    )
+
+
+def known_names(model: ConcurrentRiskModel) -> set[str]:
+    """Constants, variables and formulas of the generated model."""
+    known = set(model.process.constants) | set(model.process.variables) | set(model.process.formulas)
+    known |= {a.name for a in model.activities} | {m.name for m in model.safety_modes} | set(PHASES)
+    known |= {names.activity_variable(a.module) for a in model.actors} | {names.SAFETY_MODE}
+    known |= {v.name for v in model.controller_variables} | set(model.reward_constants) | set(model.predicates)
+    known |= {names.OCCURRENCE, names.DETECTION, names.CRITICAL, names.MISHAP_FORMULA, names.ACCIDENT_FORMULA,
+              names.CYCLE_END_FORMULA}
+    for f in model.factors:
+        known |= {names.phase(f), names.detected(f), names.truth(f), names.mitigation_allowed(f), names.reward_guard(f)}
+    return known
+
+
+def _codes(model: ConcurrentRiskModel) -> list[Code]:
+    codes = [*model.predicates.values(), *model.process.formulas.values()]
+    for m in model.process.modules:
+        for c in m.commands:
+            codes.append(c.guard)
+            for b in c.branches:
+                codes += [b.probability] if b.probability else []
+                codes += [v for _, v in b.assignments]
+    for f in model.factors:
+        codes.append(f.guard)
+        codes += [f.detector.guard] if f.detector else []
+        for o in (*f.mitigations, *f.resumptions, *f.alleviations):
+            codes += [o.guard] if o.guard else []
+            codes += [v for _, v in o.update]
+    for w in model.actions.values():
+        codes += [w.prod, w.plant_time, *w.risk.values(), *([w.guard] if w.guard else [])]
+    return codes
+
+
+def check_names(model: ConcurrentRiskModel) -> None:
+    """Fail at the first expression that uses a name the generated model would not have."""
+    known = known_names(model)
+    for code in _codes(model):
+        code.check_names(known, "names of the model's constants, variables and formulas")
+    variables = set(model.process.variables) | {v.name for v in model.controller_variables}
+    for f in model.factors:
+        for o in (*f.mitigations, *f.resumptions):
+            for var, value in o.update:
+                if var not in variables:
+                    raise value.origin.error("a variable of the process or the controller: " + ", ".join(sorted(variables)),
+                                             f"unknown variable {var!r}")
