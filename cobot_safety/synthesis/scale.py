@@ -105,44 +105,23 @@ class Row:
 
 
 def _count(value: object) -> int | None:
-    if value is None:
-        return None
-    if isinstance(value, bool):
-        raise TypeError(f"expected a count, found {value!r}")
-    if isinstance(value, int):
+    if value is None or isinstance(value, int):
         return value
     return len(value)  # type: ignore[arg-type]
 
 
-def _field(obj: object, *names: str) -> object:
-    for name in names:
-        if hasattr(obj, name):
-            return getattr(obj, name)
-    return None
-
-
 def as_description(obj: object) -> Description:
-    """The project's ``increments.describe(n)`` (a dataclass) as a Description.
-
-    Counts may be given as integers or as the collections they count; the
-    options either as one count or as separate mitigations and resumptions.
-    """
+    """The project's ``increments.describe(n)`` as a Description: its ``factors``, ``mitigations`` +
+    ``resumptions``, ``constraints`` and ``risk_states`` (each a count or the collection it counts)."""
     if isinstance(obj, Description):
         return obj
-    factors = _field(obj, "factors", "factor_names", "names")
-    if factors is None:
-        raise TypeError(f"expected a description with the factor names, found {obj!r}")
-    options = _count(_field(obj, "options", "mitigations_resumptions", "mr"))
-    if options is None:
-        parts = [_count(_field(obj, *names)) for names in (("mitigations", "mitigation_options"),
-                                                           ("resumptions", "resumption_options"))]
-        options = None if None in parts else sum(p for p in parts if p is not None)
-    return Description(
-        tuple(str(f) for f in factors),  # type: ignore[union-attr]
-        options,
-        _count(_field(obj, "constraints", "constraint_count")),
-        _count(_field(obj, "risk_states", "relevant_risk_states", "r_f", "rf")),
-    )
+    try:
+        parts = [_count(getattr(obj, name)) for name in ("mitigations", "resumptions")]
+        return Description(tuple(str(f) for f in obj.factors),  # type: ignore[attr-defined]
+                           None if None in parts else sum(p for p in parts if p is not None),
+                           _count(obj.constraints), _count(obj.risk_states))  # type: ignore[attr-defined]
+    except (AttributeError, TypeError) as exc:
+        raise TypeError(f"expected the description of an increment, found {obj!r} ({exc})") from None
 
 
 def project_source() -> Source:
