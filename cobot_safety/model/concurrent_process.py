@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.code import Code, Origin, origin_of, parse_code
-from cobot_safety.model.extends import load_extending
+from cobot_safety.model.extends import load_extending, named_items
 from cobot_safety.model.source import Src
 
 FORMAT = "cobot-concurrent-process-model"
@@ -154,7 +154,7 @@ def load_concurrent_process(path: Path, extra_variables: set[str] = frozenset())
                 raise values.fail("values distinct across all enumerations", f"{v!r} in {seen[v]} and {name}")
             seen[v] = name
     formulas = {name: value_code(code, "a formula") for name, code in doc.get("formulas", {}).items()}
-    module_srcs = doc["modules"].seq("a list of modules")
+    module_srcs = named_items(doc["modules"], "a list of modules")
     variables: dict[str, Variable] = {}
     for m in module_srcs:
         m.only("name", "description", "variables", "commands")

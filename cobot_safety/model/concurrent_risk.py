@@ -29,7 +29,7 @@ from cobot_safety.model.dependencies import (
     parse_dependencies,
     parse_risk_states,
 )
-from cobot_safety.model.extends import load_extending
+from cobot_safety.model.extends import load_extending, named_items
 from cobot_safety.model.names import SAFETY_MODE, activity_variable
 from cobot_safety.model.source import Src, resolve
 
@@ -267,7 +267,7 @@ def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
     detectors = {n: Detector(n, value_code(d.only("guard", "description")["guard"], "a detector guard"),
                              d.get("description", "").text()) for n, d in doc.get("detectors", {}).items()}
     options = {n: _option(n, o, act_names, mode_names) for n, o in doc.get("options", {}).items()}
-    factor_srcs = doc["factors"].seq("a list of factors")
+    factor_srcs = named_items(doc["factors"], "a list of factors")
     names = tuple(sorted(f["name"].name() for f in factor_srcs))
     if len(set(names)) != len(names):
         raise doc["factors"].fail("distinct factor names", ", ".join(names))

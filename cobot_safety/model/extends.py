@@ -18,6 +18,7 @@ inherited value names the file that holds it, not the one that extends it.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -92,7 +93,7 @@ def load_extending(path: Path, _chain: tuple[str, ...] = ()) -> Src:
     if not doc.has(EXTENDS):
         return doc
     parent_src = doc[EXTENDS]
-    parent_path = Path(name).parent / parent_src.text("a relative path to the extended file")
+    parent_path = Path(os.path.normpath(Path(name).parent / parent_src.text("a relative path to the extended file")))
     if not parent_path.is_file():
         raise parent_src.fail("a model file to extend", f"no file {parent_path}")
     parent = load_extending(parent_path, (*_chain, str(Path(path).resolve())))
@@ -102,3 +103,14 @@ def load_extending(path: Path, _chain: tuple[str, ...] = ()) -> Src:
         if key != EXTENDS:
             change[key], change.lines[key], change.files[key] = value, data.lines[key], data.files[key]
     return Src(_merge(parent.value, change), name, "", doc.line)
+
+
+def named_items(src: Src, expected: str) -> list[Src]:
+    """The items of a list of named mappings, each with the field path ``list[name]``: in a merged
+    document an item's index is not where its file has it, its name is."""
+    items = src.seq(expected)
+    out = []
+    for item in items:
+        name = item["name"].name()
+        out.append(Src(item.value, item.file, f"{src.path}[{name}]", item.line))
+    return out

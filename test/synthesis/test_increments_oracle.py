@@ -11,10 +11,6 @@ is changed.  The sizes alone are checked without the reference in
 from __future__ import annotations
 
 import json
-import os
-import tempfile
-from functools import cache
-from pathlib import Path
 
 import pytest
 import stormpy
@@ -22,8 +18,7 @@ import stormpy
 from cobot_safety.synthesis import increments, storm_mdp
 from cobot_safety.synthesis.storm import builder_options
 
-REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
-GENERATED = REFERENCE / "generated"
+from .increment_models import GENERATED, REFERENCE, figures, mdp, text, with_file
 
 needs_reference = pytest.mark.skipif(
     not (GENERATED / "07-mdp.pm").exists(),
@@ -35,32 +30,6 @@ FIGURE_TOLERANCE = 1e-6
 # Storm's multi-objective engine approximates the curve to a relative precision of 1e-4; two
 # copies of one MDP whose commands come in another order can give vertices that far apart.
 PARETO_TOLERANCE = storm_mdp.PRECISION
-
-
-def _text(number: int, source: str) -> str:
-    if source == "project":
-        return increments.generate(number)
-    return storm_mdp.storm_readable((GENERATED / f"{number:02d}-mdp.pm").read_text())
-
-
-def _with_file(text: str, use):
-    fd, path = tempfile.mkstemp(suffix=".pm")
-    with os.fdopen(fd, "w") as handle:
-        handle.write(text)
-    try:
-        return use(path)
-    finally:
-        os.unlink(path)
-
-
-@cache
-def mdp(number: int, source: str) -> storm_mdp.Mdp:
-    return _with_file(_text(number, source), storm_mdp.build_file)
-
-
-@cache
-def figures(number: int, source: str) -> storm_mdp.ModelFigures:
-    return storm_mdp.figures(mdp(number, source))
 
 
 @pytest.mark.parametrize("number", increments.NUMBERS)
@@ -102,7 +71,7 @@ def _choices(number: int, source: str) -> dict[tuple, list[tuple[float, ...]]]:
         program = stormpy.parse_prism_program(path)
         return stormpy.build_model(program, options=builder_options(state_valuations=True, choice_labels=True))
 
-    model = _with_file(_text(number, source), build)
+    model = with_file(text(number, source), build)
     valuations, labels, matrix = model.state_valuations, model.choice_labeling, model.transition_matrix
     names = sorted(model.reward_models)
     key = [json.dumps(json.loads(str(valuations.to_json(s))), sort_keys=True) for s in range(model.nr_states)]

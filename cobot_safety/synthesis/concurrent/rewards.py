@@ -27,7 +27,8 @@ def _options(f: Factor) -> list[Option]:
 
 
 def _structure(name: str, items: list[str]) -> list[str]:
-    return [f'rewards "{name}"', *items, "endrewards", ""]
+    """A reward structure; one without items earns nothing but exists, so that queries may name it."""
+    return [f'rewards "{name}"', *(items or ["false : 0;"]), "endrewards", ""]
 
 
 def _scaled(model: ConcurrentRiskModel) -> str:

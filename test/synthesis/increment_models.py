@@ -1,0 +1,47 @@
+"""Storm-built models of the Table 4 increments, built once per test session.
+
+Both the reference-free tests and the oracle build the project's increments;
+the cache keeps ``make test`` from building each of them twice.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from functools import cache
+from pathlib import Path
+from typing import Callable, TypeVar
+
+from cobot_safety.synthesis import increments, storm_mdp
+
+REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
+GENERATED = REFERENCE / "generated"
+T = TypeVar("T")
+
+
+def text(number: int, source: str) -> str:
+    """The MDP of an increment: ``project`` generates it, ``reference`` reads YAP's (Storm-readable)."""
+    if source == "project":
+        return increments.generate(number)
+    return storm_mdp.storm_readable((GENERATED / f"{number:02d}-mdp.pm").read_text())
+
+
+def with_file(content: str, use: Callable[[str], T]) -> T:
+    """``use`` applied to a temporary file holding ``content`` (Storm parses files)."""
+    fd, path = tempfile.mkstemp(suffix=".pm")
+    with os.fdopen(fd, "w") as handle:
+        handle.write(content)
+    try:
+        return use(path)
+    finally:
+        os.unlink(path)
+
+
+@cache
+def mdp(number: int, source: str) -> storm_mdp.Mdp:
+    return with_file(text(number, source), storm_mdp.build_file)
+
+
+@cache
+def figures(number: int, source: str) -> storm_mdp.ModelFigures:
+    return storm_mdp.figures(mdp(number, source))
