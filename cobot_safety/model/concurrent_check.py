@@ -11,11 +11,10 @@ from typing import TYPE_CHECKING
 from cobot_safety.model import names
 from cobot_safety.model.code import Code
 from cobot_safety.model.risk import PHASES
+from cobot_safety.model.source import Src
 
-if TYPE_CHECKING:
-    from cobot_safety.model.concurrent_risk import (
-        ConcurrentRiskModel,  # which calls this check on loading
-    )
+if TYPE_CHECKING:  # concurrent_risk runs these checks on loading, so it is imported for types only
+    from cobot_safety.model.concurrent_risk import ConcurrentRiskModel
 
 
 def known_names(model: ConcurrentRiskModel) -> set[str]:
@@ -62,3 +61,15 @@ def check_names(model: ConcurrentRiskModel) -> None:
                 if var not in variables:
                     raise value.origin.error("a variable of the process or the controller: " + ", ".join(sorted(variables)),
                                              f"unknown variable {var!r}")
+
+
+def check_actions(model: ConcurrentRiskModel, escalations: dict[str, Src], weights: dict[str, Src]) -> None:
+    """Escalations and action weights must name actions of the process: an escalation on an action
+    no plant module has would be an unsynchronised step of its own, a weight would never be earned.
+
+    ``escalations`` and ``weights`` map each named action to the source value that names it."""
+    actions = {c.action for m in model.process.modules for c in m.commands if c.action}
+    for what, named in (("escalation", escalations), ("weight", weights)):
+        for action, src in named.items():
+            if action not in actions:
+                raise src.fail(f"an action of the process for the {what}: " + ", ".join(sorted(actions)), repr(action))

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.code import Code, Origin, origin_of, parse_code
-from cobot_safety.model.concurrent_check import check_names
+from cobot_safety.model.concurrent_check import check_actions, check_names
 from cobot_safety.model.concurrent_process import (
     ConcurrentProcess,
     Variable,
@@ -290,4 +290,7 @@ def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
         final, tuple(actors), controller_variables, constants, actions, tuple(factors),
     )
     check_names(model)
+    escalations = {a.value: a for f in factor_srcs if f.has("escalation") and f["escalation"].has("actions")
+                   for a in f["escalation"]["actions"].seq()}
+    check_actions(model, escalations, dict(doc["actions"].items()))
     return model

@@ -161,6 +161,14 @@ def test_a_broken_construct_names_file_line_field(broken: Edit, file: str, old: 
     assert err.line is not None and (key in lines[err.line - 1] or field.endswith("]")), str(err)
 
 
+def test_escalation_on_an_unknown_action(broken: Edit) -> None:
+    path = broken("04/risk-model.yaml", "actions: [h_placeWorkpieceLeft, h_grabRightWorkpiece]",
+                  "actions: [h_placeWorkpieceLeft, h_grabRightWorkpice]")
+    err = _error(path)
+    assert err.file.endswith("04/risk-model.yaml") and err.found == "'h_grabRightWorkpice'"
+    assert err.field == "factors[HRW].escalation.actions[1]" and "an action of the process" in err.expected
+
+
 def test_missing_risk_states_are_an_error(broken: Edit) -> None:
     path = broken("01/risk-model.yaml", "    resumption_risk_states: [{}]  # no other factor\n", "")
     err = _error(path.parents[1] / "01" / "risk-model.yaml")
