@@ -73,3 +73,26 @@ def check_actions(model: ConcurrentRiskModel, escalations: dict[str, Src], weigh
         for action, src in named.items():
             if action not in actions:
                 raise src.fail(f"an action of the process for the {what}: " + ", ".join(sorted(actions)), repr(action))
+
+
+def check_distinct(model: ConcurrentRiskModel) -> None:
+    """Generated action names must not clash: two options of one factor with the same event would
+    share one activity switch, and a process action named like a controller step would synchronise
+    with it.  (An option shared by two factors shares its action names on purpose.)"""
+    process_actions = {c.action for m in model.process.modules for c in m.commands if c.action}
+    for f in model.factors:
+        events: dict[str, str] = {}
+        for o in (*f.mitigations, *f.resumptions):
+            if o.event:
+                if o.event in events:
+                    raise o.origin.error(f"events distinct among the options of {f.name}",
+                                         f"event {o.event!r} for both {events[o.event]} and {o.name}")
+                events[o.event] = o.name
+        generated = {names.detection(f), names.mitigated(f)}
+        for o in (*f.mitigations, *f.resumptions):
+            generated |= {names.mode_switch(f, o), names.safety_function(f, o)}
+            generated |= {names.activity_switch(f, o)} if o.event else set()
+        clash = sorted(generated & process_actions)
+        if clash:
+            raise f.origin.error(f"process actions other than the controller steps of {f.name}",
+                                 "a process action named " + ", ".join(clash))

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.code import Code, Origin, origin_of, parse_code
-from cobot_safety.model.concurrent_check import check_actions, check_names
+from cobot_safety.model.concurrent_check import check_actions, check_distinct, check_names
 from cobot_safety.model.concurrent_process import (
     ConcurrentProcess,
     Variable,
@@ -293,4 +293,5 @@ def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
     escalations = {a.value: a for f in factor_srcs if f.has("escalation") and f["escalation"].has("actions")
                    for a in f["escalation"]["actions"].seq()}
     check_actions(model, escalations, dict(doc["actions"].items()))
+    check_distinct(model)
     return model

@@ -169,6 +169,12 @@ def test_escalation_on_an_unknown_action(broken: Edit) -> None:
     assert err.field == "factors[HRW].escalation.actions[1]" and "an action of the process" in err.expected
 
 
+def test_two_options_of_a_factor_with_one_event(broken: Edit) -> None:
+    path = broken("01/risk-model.yaml", "event: stop2", "event: stop")
+    err = _error(path)
+    assert err.file.endswith("01/risk-model.yaml") and "event 'stop' for both HCStOffVis and HCStOffAud" in err.found
+
+
 def test_missing_risk_states_are_an_error(broken: Edit) -> None:
     path = broken("01/risk-model.yaml", "    resumption_risk_states: [{}]  # no other factor\n", "")
     err = _error(path.parents[1] / "01" / "risk-model.yaml")
@@ -301,3 +307,27 @@ def test_export_prism_in_the_concurrent_design(tmp_path: Path) -> None:
     assert out.read_text() == increments.generate(1)
     done = _run("export-prism", "--design", "multi-event-concurrent", "--controller", "none", "--out", str(out))
     assert done.returncode == 2 and "leaves every option to the MDP's scheduler" in done.stderr
+
+
+def test_factors_share_a_detector_and_an_option(tmp_path: Path) -> None:
+    """Declared once, named by two factors: the second factor G detects with F's detector and
+    mitigates with F's option, which requires F and which F's activity prevents."""
+    (tmp_path / "process.yaml").write_text(TINY_PROCESS)
+    shared = TINY_RISK + """\
+  - name: G
+    relevant_in: [work]
+    guard: "hpos=near"
+    detector: Fdet
+    mitigations: [Fstop]
+    severity: 1
+    requires: [F]
+"""
+    (tmp_path / "risk-model.yaml").write_text(shared.replace("    severity: 2\n", "    severity: 2\n    prevents: [G]\n", 1))
+    model = load_concurrent_risk(tmp_path / "risk-model.yaml")
+    f, g = model.factor("F"), model.factor("G")
+    assert g.detector is f.detector and g.mitigations == f.mitigations
+    text = generate(model)
+    assert "formula CE_G = (hpos=near & ract=work) & (Fp=act) & (Fp!=act);" in text
+    assert "formula RCE_G = (hpos=near) & RCE_F & (Fp!=act);" in text
+    assert f"[{names.activity_switch(g, g.mitigations[0])}] !CYCLEEND & ract=work -> (ract'=off);" in text
+    assert with_file(text, storm_mdp.build_file).model.nr_states > 0
