@@ -211,8 +211,8 @@ def _factor(src: Src, names: tuple[str, ...], detectors: dict[str, Detector], op
     return Factor(
         name, src.get("description", "").text(), tuple(src["relevant_in"].names()),
         parse_code(src["guard"], "a ground-truth guard"), detector, _option_list(src, options, "mitigations"),
-        resumptions, _option_list(src, options, "alleviations"), escalation, src["severity"].number(), mishap, parse_dependencies(src, set(others)), states,
-        origin_of(src),
+        resumptions, _option_list(src, options, "alleviations"), escalation, src["severity"].number(), mishap,
+        parse_dependencies(src, set(others)), states, origin_of(src),
     )
 
 
