@@ -11,6 +11,7 @@ is changed.  The sizes alone are checked without the reference in
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 import stormpy
@@ -93,3 +94,31 @@ def test_same_mdp_as_yap_with_every_reward(number: int) -> None:
     """Beyond the figures: the same states, choices with their action labels, distributions, and
     the rewards of every reward structure, up to the numbering of the states."""
     assert _choices(number, "project") == _choices(number, "reference")
+
+
+RESUMPTION = re.compile(r"^\[(si_\w+safmod)\] (.*) -> (.*);$")
+
+
+def _resumptions(model_text: str) -> set[tuple[str, frozenset[str], str]]:
+    """The resumption safety-mode commands (guard mentions ``Fp=mit``) as (action, conjuncts, update)."""
+    out = set()
+    for line in model_text.splitlines():
+        match = RESUMPTION.match(line.strip())
+        if not match or "p=mit" not in match.group(2):
+            continue
+        conjuncts = set()
+        for c in match.group(2).split(" & "):
+            c = c.strip()
+            if c.startswith("(") and c.endswith(")") and c.count("(") == 1:
+                c = c[1:-1]  # the project parenthesises an option's guard and safety-function test
+            conjuncts.add(c)
+        out.add((match.group(1), frozenset(conjuncts), match.group(3).replace(" ", "")))
+    return out
+
+
+@pytest.mark.parametrize("number", increments.NUMBERS)
+def test_resumption_risk_states_are_yaps(number: int) -> None:
+    """R(F) is data (YAP-SEMANTICS.md 2.9); its every risk state, reachable or not (RT in 07), gives
+    YAP's resumption commands."""
+    ours = _resumptions(text(number, "project"))
+    assert ours and ours == _resumptions(text(number, "reference"))
