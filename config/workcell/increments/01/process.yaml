@@ -15,7 +15,7 @@ enums:
   notification: [ok, leaveArea, resetCtr]
 
 formulas:
-  req_enterCell: "true"  # e.g. maintenance required
+  req_enterCell: "true"  # the cell needs maintenance (always, in these increments)
   prm_enterCell: "!hACT_WORKING"  # entering the cell is permitted
 
 modules:
