@@ -43,7 +43,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
-from cobot_safety.synthesis import storm_mdp
+from cobot_safety.synthesis import increments, storm_mdp
 
 NUMBERS = (1, 2, 3, 4, 5, 6, 7)
 QUERY_NAMES = {"a": "max-ASC", "b": "max-prod", "c": "opt-ASC"}
@@ -104,35 +104,15 @@ class Row:
 # --- sources ------------------------------------------------------------------------------------
 
 
-def _count(value: object) -> int | None:
-    if value is None or isinstance(value, int):
-        return value
-    return len(value)  # type: ignore[arg-type]
-
-
-def as_description(obj: object) -> Description:
-    """The project's ``increments.describe(n)`` as a Description: its ``factors``, ``mitigations`` +
-    ``resumptions``, ``constraints`` and ``risk_states`` (each a count or the collection it counts)."""
-    if isinstance(obj, Description):
-        return obj
-    try:
-        parts = [_count(getattr(obj, name)) for name in ("mitigations", "resumptions")]
-        return Description(tuple(str(f) for f in obj.factors),  # type: ignore[attr-defined]
-                           None if None in parts else sum(p for p in parts if p is not None),
-                           _count(obj.constraints), _count(obj.risk_states))  # type: ignore[attr-defined]
-    except (AttributeError, TypeError) as exc:
-        raise TypeError(f"expected the description of an increment, found {obj!r} ({exc})") from None
+def describe_increment(number: int) -> Description:
+    """The row's risk-model side from the project's own model (``increments.describe``)."""
+    d = increments.describe(number)
+    return Description(tuple(d.factors), d.mitigations + d.resumptions, d.constraints, d.risk_states)
 
 
 def project_source() -> Source:
     """The project's increments, generated from ``config/workcell/increments/NN/``."""
-    try:
-        from cobot_safety.synthesis import increments  # type: ignore[attr-defined]
-    except ImportError as exc:
-        raise SourceUnavailable(f"--source project: expected the module cobot_safety.synthesis.increments, "
-                                f"found none ({exc})") from None
-    return Source("project", tuple(increments.NUMBERS), increments.generate,
-                  lambda n: as_description(increments.describe(n)),
+    return Source("project", tuple(increments.NUMBERS), increments.generate, describe_increment,
                   "the project's generator, from config/workcell/increments/NN/")
 
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -17,11 +16,6 @@ from cobot_safety.synthesis.storm_mdp import ModelFigures, Spread
 REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
 needs_reference = pytest.mark.skipif(not (REFERENCE / "generated" / "01-mdp.pm").is_file(),
                                      reason=f"the Table 4 reference models are not at {REFERENCE} (development workspace only)")
-try:
-    from cobot_safety.synthesis import increments  # type: ignore[attr-defined]  # noqa: F401
-    HAVE_INCREMENTS = True
-except ImportError:
-    HAVE_INCREMENTS = False
 
 
 def query(name: str, xi: int, freedom: Spread | None, seconds: float) -> scale.QueryResult:
@@ -95,16 +89,13 @@ def test_reference_text_tells_factors_and_options_only() -> None:
     assert scale.describe_reference_text(text) == scale.Description(("HC", "HS"), 3, None, None)
 
 
-def test_a_description_dataclass_of_the_generator_is_read() -> None:
-    @dataclass
-    class Described:
-        factors: tuple[str, ...]
-        mitigations: int
-        resumptions: tuple[str, ...]
-        constraints: int
-        risk_states: int
+def test_the_project_description_is_the_increments_own() -> None:
+    from cobot_safety.synthesis import increments
 
-    assert scale.as_description(Described(("HC", "HS"), 7, ("r1", "r2"), 2, 5)) == scale.Description(("HC", "HS"), 9, 2, 5)
+    d = increments.describe(7)
+    assert scale.describe_increment(7) == scale.Description(d.factors, d.mitigations + d.resumptions,
+                                                            d.constraints, d.risk_states)
+    assert scale.describe_increment(1) == scale.Description(("HC",), 5, 0, 1)
 
 
 def cli(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
@@ -134,12 +125,6 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(capsys: pytest.CaptureF
     assert not (tmp_path / "out").exists()
 
 
-@pytest.mark.skipif(HAVE_INCREMENTS, reason="the project's increments exist")
-def test_project_source_without_the_increments_says_so(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
-    code, out, err = cli(capsys, "--out", str(tmp_path / "out"))
-    assert (code, out) == (2, "") and "expected the module cobot_safety.synthesis.increments" in err
-
-
 def check_row_01(row: dict) -> None:
     figures = row["figures"]
     assert row["number"] == 1 and list(row["description"]["factors"]) == ["HC"]
@@ -167,7 +152,6 @@ def test_reference_increment_01_end_to_end(capsys: pytest.CaptureFixture[str], t
     assert "01: 338 states" in err
 
 
-@pytest.mark.skipif(not HAVE_INCREMENTS, reason="cobot_safety.synthesis.increments does not exist yet")
 def test_project_increment_01_end_to_end() -> None:
     (row,) = scale.table(scale.project_source(), [1])
     check_row_01(scale.row_json(row))
@@ -182,7 +166,6 @@ def test_out_must_be_or_become_a_folder(tmp_path: Path) -> None:
 
 
 @needs_reference
-@pytest.mark.skipif(not HAVE_INCREMENTS, reason="cobot_safety.synthesis.increments does not exist yet")
 def test_project_and_reference_agree_on_increment_01() -> None:
     (project,) = scale.table(scale.project_source(), [1])
     (reference,) = scale.table(scale.reference_source(REFERENCE), [1])
