@@ -66,6 +66,7 @@ human:
     gate: [1.7, 1.25, -1.5708]
     cell_inside: [1.55, 0.65, -1.5708]
     weld_spot: [0.95, -0.15, -1.5708]
+    beside_welder: [1.24, 0.02, -1.5708]  # in front of the welder, beside the weld spot, out of the sparks
     second_start: [3.0, 1.85, 3.1416]
   reach_targets:
     place_left: [-0.35, 1.1, 0.86]

@@ -6,11 +6,15 @@
 # walking.  The situations are the value combinations whose coverage the
 # campaign measures, counted only where the model can reach them.
 #
-# U comes in two variants.  In most tests the operator walks up to the welder
-# while it welds (HS, then HC); in the others the operator waits in the cell
-# until the robot is back at the table and visits the weld spot then.  The
-# model reaches both orders; only the second shows the robot at the table with
-# the operator at the weld spot.
+# U comes in three variants, each a choice the process model leaves to the
+# operator.  In most tests the operator walks up to the welder while it welds
+# (HS, then HC).  In U_late the operator waits in the cell until the robot is
+# back at the table and visits the weld spot then: the only way to see the
+# robot at the table with the operator at the weld spot.  In U_early the
+# operator is at the welder before the weld, so the weld starts with the
+# operator there: the only way the twin shows the welder welding with the
+# operator at the weld spot (on an approach, the range finder reports close
+# before the operator reaches the weld spot, and the welder stops first).
 format: cobot-campaign
 version: 1
 name: U
@@ -18,6 +22,7 @@ description: the operator reaches across the workbench and walks to the spot wel
 scenario:
   - {file: ../scenarios/U.yaml, weight: 3}
   - {file: ../scenarios/U_late.yaml, weight: 1}
+  - {file: ../scenarios/U_early.yaml, weight: 1}
 vector:
   total: 19.0                 # seconds, the sum of the four waits (below 20 s, as in the paper)
   lower: {at_welder: 0.5}     # long enough to be seen at the welder

@@ -61,8 +61,8 @@ def test_an_unknown_use_case_lists_the_shipped_ones(tmp_path) -> None:
 
 def test_the_variants_of_a_use_case_have_weights_that_sum_to_one(cell) -> None:
     c = load_campaign(config_dir() / "campaigns" / "U.yaml", cell)
-    assert [p.name for p in c.scenarios] == ["U.yaml", "U_late.yaml"]
-    assert c.weights == pytest.approx((0.75, 0.25))
+    assert [p.name for p in c.scenarios] == ["U.yaml", "U_late.yaml", "U_early.yaml"]
+    assert c.weights == pytest.approx((0.6, 0.2, 0.2))
 
 
 def variants(tmp_path: Path, entries: str, late_waits: str | None) -> Path:

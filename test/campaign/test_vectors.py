@@ -40,8 +40,8 @@ def test_at_least_one_test(campaign_u) -> None:
 
 def test_each_test_draws_its_variant_with_the_weights_and_the_waits_do_not_depend_on_them(campaign_u) -> None:
     vectors = draw(campaign_u, 2000, seed=1)
-    late = sum(v.variant for v in vectors) / len(vectors)
-    assert late == pytest.approx(campaign_u.weights[1], abs=0.03)
+    for k, weight in enumerate(campaign_u.weights):
+        assert sum(v.variant == k for v in vectors) / len(vectors) == pytest.approx(weight, abs=0.03)
     single = replace(campaign_u, scenarios=campaign_u.scenarios[:1], weights=(1.0,))
     assert [(v.seed, v.waits) for v in draw(single, 50, seed=1)] == [(v.seed, v.waits) for v in vectors[:50]]
     assert {v.variant for v in draw(single, 50, seed=1)} == {0}
