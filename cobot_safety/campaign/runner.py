@@ -116,7 +116,7 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
         result["summary"] = {k: summary.get(k) for k in SUMMARY_KEYS}
         result["verification"] = verification
         result["seconds"].update(run=summary.get("run_wall_seconds"), verify=verification.get("seconds"))
-        trace = _trace(folder / "bag")
+        trace = trace_of(folder / "bag")
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
         result["timeline"] = timeline(trace, cell)
         bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
@@ -142,7 +142,8 @@ def _summary(stdout: str) -> dict[str, Any] | None:
     return None
 
 
-def _trace(bag: Path) -> Trace:
+def trace_of(bag: Path) -> Trace:
+    """A test's bag as the verifier reads it (the shipped interface and properties)."""
     from cobot_safety.verify.run import load, setup
 
     trace, _ = load(bag, setup())
