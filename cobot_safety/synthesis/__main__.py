@@ -17,6 +17,7 @@ from typing import Any, Sequence
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.model.source import ModelError
 from cobot_safety.paths import ConfigNotFound, config_file
+from cobot_safety.synthesis import scale_cli
 from cobot_safety.synthesis.design_space import (
     UsageError,
     all_configurations,
@@ -211,36 +212,6 @@ def cmd_policy(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_scale(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis import scale, scale_report
-
-    source = scale.source_named(args.source, args.reference)
-    numbers = scale.chosen_numbers(source, _increments(args.increments))
-    out = Path(args.out)
-    scale_report.check_out(out)
-    _progress(f"Table 4 from the {source.name} increments ({source.note}) ...")
-    started = time.perf_counter()
-    rows = scale.table(source, numbers, progress=_progress)
-    seconds = time.perf_counter() - started
-    paths = scale_report.write(rows, out, source.name)
-    _progress(f"done in {seconds:.1f} s")
-    if args.json:
-        _emit({"source": source.name, "seconds": seconds, "files": {k: str(v) for k, v in paths.items()},
-               "rows": [scale.row_json(r) for r in rows]})
-    else:
-        sys.stdout.write(paths["table4.md"].read_text())
-    return 0
-
-
-def _increments(spec: str | None) -> tuple[int, ...] | None:
-    if spec is None:
-        return None
-    try:
-        return tuple(int(part) for part in spec.split(","))
-    except ValueError:
-        raise UsageError(f"--increments: expected numbers such as 1,2,7, found {spec!r}") from None
-
-
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="python -m cobot_safety.synthesis", description=__doc__.splitlines()[0])
     sub = top.add_subparsers(dest="command", required=True)
@@ -303,15 +274,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True)
     p.set_defaults(run=cmd_policy)
 
-    p = sub.add_parser("scale", help="Table 4: the seven increments in the MDP setting (table4.csv, .md, .png)")
-    p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--source", default="project", help="project (default: the project's increments) or reference "
-                   "(the author's YAP 0.7.1 files)")
-    p.add_argument("--reference", help="the hrc-increments reference folder (default: ../shared/reference/hrc-increments "
-                   "beside the checkout)")
-    p.add_argument("--increments", help="N,N,... (default: all)")
-    p.add_argument("--json", action="store_true", help="JSON summary on stdout")
-    p.set_defaults(run=cmd_scale)
+    scale_cli.add_to(sub)
     return top
 
 
