@@ -5,7 +5,7 @@ description (the factors F, the number of mitigation and resumption options,
 of constraints, and |R(F)|).  ``table(source)`` times, per increment:
 
 * the generation of the text (``source.generate``);
-* Storm's parse and build (``storm_mdp.build_file``);
+* Storm's parse and build (``storm_mdp.build_text``);
 * the model's figures (``storm_mdp.figures``): states, transitions, the
   F-unsafe region Xi and mishap freedom [min, mean, max] over Xi without a
   controller (the MDP's minimum over its choices);
@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import dataclasses
 import re
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -172,12 +171,9 @@ def measure(source: Source, number: int, queries: Iterable[str] = tuple(storm_md
     text = source.generate(number)
     generation = time.perf_counter() - started
     description = source.describe(number)
-    with tempfile.TemporaryDirectory(prefix="cobot-scale-") as tmp:
-        path = Path(tmp) / f"{number:02d}-mdp.pm"
-        started = time.perf_counter()
-        path.write_text(text)
-        mdp = storm_mdp.build_file(str(path))
-        build = time.perf_counter() - started
+    started = time.perf_counter()
+    mdp = storm_mdp.build_text(text)
+    build = time.perf_counter() - started
     started = time.perf_counter()
     figures = storm_mdp.figures(mdp)
     figures_seconds = time.perf_counter() - started

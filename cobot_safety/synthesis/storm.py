@@ -16,8 +16,9 @@ from __future__ import annotations
 
 import os
 import tempfile
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Iterable, Mapping
+from typing import Iterable, Iterator, Mapping
 
 import numpy as np
 import stormpy
@@ -34,17 +35,25 @@ class StormError(RuntimeError):
     """Storm rejected a model or a property; the message carries Storm's own words."""
 
 
-def parse_program(model: GeneratedModel) -> "stormpy.PrismProgram":
-    """Parse generated PRISM text (Storm reads programs from files only)."""
+@contextmanager
+def model_file(text: str) -> Iterator[str]:
+    """The path of a temporary file holding PRISM text, removed afterwards (Storm reads programs from files only)."""
     fd, path = tempfile.mkstemp(suffix=".pm", prefix="cobot-")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(model.text)
-        return stormpy.parse_prism_program(path)
-    except RuntimeError as exc:
-        raise StormError(f"Storm could not parse the generated model: {exc}") from None
+            handle.write(text)
+        yield path
     finally:
         os.unlink(path)
+
+
+def parse_program(model: GeneratedModel) -> "stormpy.PrismProgram":
+    """Parse generated PRISM text."""
+    try:
+        with model_file(model.text) as path:
+            return stormpy.parse_prism_program(path)
+    except RuntimeError as exc:
+        raise StormError(f"Storm could not parse the generated model: {exc}") from None
 
 
 def states_with(model: object, label: str) -> np.ndarray:

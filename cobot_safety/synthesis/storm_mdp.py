@@ -30,7 +30,7 @@ import numpy as np
 import stormpy
 from stormpy.developer.storage import BitVector
 
-from cobot_safety.synthesis.storm import StormError, builder_options, states_with
+from cobot_safety.synthesis.storm import StormError, builder_options, model_file, states_with
 
 ACCIDENT_FREE = 'Pmax=? [ !"SAFE" U ("ACCIDENT" & !"SAFE") ]'  # 1 - this = Pmin [!"ACCIDENT" W "SAFE"]
 FINISH = '"hFINAL_CUSTOM"'
@@ -102,6 +102,12 @@ def build_file(path: str) -> Mdp:
     except RuntimeError as exc:
         raise StormError(f"{path}: Storm could not build the model: {exc}") from None
     return Mdp(program, model)
+
+
+def build_text(text: str) -> Mdp:
+    """Build PRISM MDP text, through a temporary file."""
+    with model_file(text) as path:
+        return build_file(path)
 
 
 def storm_readable(text: str) -> str:

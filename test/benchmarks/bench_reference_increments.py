@@ -14,7 +14,6 @@ project's own increments are to match; it is a benchmark, not a test.
 from __future__ import annotations
 
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -32,23 +31,21 @@ def main() -> None:
         raise SystemExit(f"the reference models are not at {REFERENCE}")
     increments = sys.argv[1:] or [f"{k:02d}" for k in range(1, 8)]
     total = time.perf_counter()
-    with tempfile.TemporaryDirectory() as tmp:
-        for inc in increments:
-            path = Path(tmp) / f"{inc}.pm"
-            path.write_text(storm_mdp.storm_readable((REFERENCE / f"{inc}-mdp.pm").read_text()))
+    for inc in increments:
+        text = storm_mdp.storm_readable((REFERENCE / f"{inc}-mdp.pm").read_text())
+        started = time.perf_counter()
+        mdp = storm_mdp.build_text(text)
+        built = time.perf_counter() - started
+        f = storm_mdp.figures(mdp)
+        print(f"{inc}: {f.states} states, {f.transitions} transitions, built in {built:.2f} s; |Xi| {f.unsafe_region}, "
+              f"mishap freedom {spread(f.mishap_freedom)}, P(finish) [{f.finish_min:.4f}, {f.finish_max:.4f}]")
+        for name, query in storm_mdp.QUERIES.items():
             started = time.perf_counter()
-            mdp = storm_mdp.build_file(str(path))
-            built = time.perf_counter() - started
-            f = storm_mdp.figures(mdp)
-            print(f"{inc}: {f.states} states, {f.transitions} transitions, built in {built:.2f} s; |Xi| {f.unsafe_region}, "
-                  f"mishap freedom {spread(f.mishap_freedom)}, P(finish) [{f.finish_min:.4f}, {f.finish_max:.4f}]")
-            for name, query in storm_mdp.QUERIES.items():
-                started = time.perf_counter()
-                r = storm_mdp.synthesise(mdp, query)
-                seconds = time.perf_counter() - started
-                curve = ", ".join(f"({a:.4f}, {b:.4f})" for a, b in r.pareto)
-                print(f"  ({name}) {seconds:.2f} s; Pareto {curve}; policy ({r.achieved[0]:.4f}, {r.achieved[1]:.4f}), "
-                      f"|Xi| {r.figures.unsafe_region}, mishap freedom {spread(r.figures.mishap_freedom)}")
+            r = storm_mdp.synthesise(mdp, query)
+            seconds = time.perf_counter() - started
+            curve = ", ".join(f"({a:.4f}, {b:.4f})" for a, b in r.pareto)
+            print(f"  ({name}) {seconds:.2f} s; Pareto {curve}; policy ({r.achieved[0]:.4f}, {r.achieved[1]:.4f}), "
+                  f"|Xi| {r.figures.unsafe_region}, mishap freedom {spread(r.figures.mishap_freedom)}")
     print(f"all: {time.perf_counter() - total:.1f} s (PRISM 4.8.1: 38.7 s for query (a) on 07 alone)")
 
 

@@ -6,17 +6,13 @@ the cache keeps ``make test`` from building each of them twice.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from functools import cache
 from pathlib import Path
-from typing import Callable, TypeVar
 
 from cobot_safety.synthesis import increments, storm_mdp
 
 REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
 GENERATED = REFERENCE / "generated"
-T = TypeVar("T")
 
 
 def text(number: int, source: str) -> str:
@@ -26,20 +22,9 @@ def text(number: int, source: str) -> str:
     return storm_mdp.storm_readable((GENERATED / f"{number:02d}-mdp.pm").read_text())
 
 
-def with_file(content: str, use: Callable[[str], T]) -> T:
-    """``use`` applied to a temporary file holding ``content`` (Storm parses files)."""
-    fd, path = tempfile.mkstemp(suffix=".pm")
-    with os.fdopen(fd, "w") as handle:
-        handle.write(content)
-    try:
-        return use(path)
-    finally:
-        os.unlink(path)
-
-
 @cache
 def mdp(number: int, source: str) -> storm_mdp.Mdp:
-    return with_file(text(number, source), storm_mdp.build_file)
+    return storm_mdp.build_text(text(number, source))
 
 
 @cache

@@ -9,9 +9,7 @@ property suite reads (defined over the reference's own formulas).
 
 from __future__ import annotations
 
-import os
 import re
-import tempfile
 from pathlib import Path
 from typing import Mapping
 
@@ -20,6 +18,7 @@ import pytest
 import stormpy
 
 from cobot_safety.synthesis.evaluate import property_suite
+from cobot_safety.synthesis.storm import model_file
 
 HERE = Path(__file__).resolve()
 REFERENCE = HERE.parents[2].parent / "shared" / "reference" / "hrc2"
@@ -60,13 +59,8 @@ class ReferenceModel:
 
     def __init__(self, cell, setting: str, constants: Mapping[str, float | int]) -> None:
         self.cell, self.setting = cell, setting
-        fd, path = tempfile.mkstemp(suffix=".pm")
-        with os.fdopen(fd, "w") as handle:
-            handle.write(reference_text(setting, constants))
-        try:
+        with model_file(reference_text(setting, constants)) as path:
             self.program = stormpy.parse_prism_program(path)
-        finally:
-            os.unlink(path)
         self.suite = property_suite(cell, setting)
 
     def figures(self, decisions: Mapping[str, int]) -> dict[str, object]:

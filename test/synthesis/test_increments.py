@@ -23,7 +23,7 @@ from cobot_safety.model.source import ModelError
 from cobot_safety.synthesis import increments, storm_mdp
 from cobot_safety.synthesis.concurrent.generator import generate
 
-from .increment_models import mdp, with_file
+from .increment_models import mdp
 
 REPO = Path(__file__).resolve().parents[2]
 INCREMENTS = REPO / "config" / "workcell" / "increments"
@@ -282,7 +282,7 @@ def test_the_generator_on_a_tiny_model(tmp_path: Path) -> None:
     assert f"[{names.activity_switch(f, go)}] !CYCLEEND & ract=off -> (ract'=work);" in text
     assert f"[{names.mode_switch(f, stop)}] !CYCLEEND & safmod=normal & Fp=act -> (safmod'=stopped);" in text
     assert "[leave] true -> ((!(Fp=mis) & (CE_F | RCE_F))?0.1:0):(Fp'=mis)" in text
-    built = with_file(text, storm_mdp.build_file)
+    built = storm_mdp.build_text(text)
     figures = storm_mdp.figures(built)
     assert figures.finish_max == pytest.approx(1.0) and figures.finish_min < 1.0
     assert figures.unsafe_region > 0 and figures.mishap_freedom is not None
@@ -330,4 +330,4 @@ def test_factors_share_a_detector_and_an_option(tmp_path: Path) -> None:
     assert "formula CE_G = (hpos=near & ract=work) & (Fp=act) & (Fp!=act);" in text
     assert "formula RCE_G = (hpos=near) & RCE_F & (Fp!=act);" in text
     assert f"[{names.activity_switch(g, g.mitigations[0])}] !CYCLEEND & ract=work -> (ract'=off);" in text
-    assert with_file(text, storm_mdp.build_file).model.nr_states > 0
+    assert storm_mdp.build_text(text).model.nr_states > 0

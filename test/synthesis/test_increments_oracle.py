@@ -17,9 +17,9 @@ import pytest
 import stormpy
 
 from cobot_safety.synthesis import increments, storm_mdp
-from cobot_safety.synthesis.storm import builder_options
+from cobot_safety.synthesis.storm import builder_options, model_file
 
-from .increment_models import GENERATED, REFERENCE, figures, mdp, text, with_file
+from .increment_models import GENERATED, REFERENCE, figures, mdp, text
 
 needs_reference = pytest.mark.skipif(
     not (GENERATED / "07-mdp.pm").exists(),
@@ -68,11 +68,9 @@ def test_same_pareto_curves_as_yap(number: int, query: str) -> None:
 
 def _choices(number: int, source: str) -> dict[tuple, list[tuple[float, ...]]]:
     """Every choice as (state, its labels, its distribution) -> the rewards it earns, by state valuation."""
-    def build(path: str):
+    with model_file(text(number, source)) as path:
         program = stormpy.parse_prism_program(path)
-        return stormpy.build_model(program, options=builder_options(state_valuations=True, choice_labels=True))
-
-    model = with_file(text(number, source), build)
+    model = stormpy.build_model(program, options=builder_options(state_valuations=True, choice_labels=True))
     valuations, labels, matrix = model.state_valuations, model.choice_labeling, model.transition_matrix
     names = sorted(model.reward_models)
     key = [json.dumps(json.loads(str(valuations.to_json(s))), sort_keys=True) for s in range(model.nr_states)]
