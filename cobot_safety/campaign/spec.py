@@ -5,10 +5,10 @@ fixed (paper Sec. 6.3: the operator completes the use case in under 20 s),
 each wait optionally bounded.  A use case may come in variants, scenarios
 with the same named waits in which the operator makes another of the choices
 the process model leaves open (when to visit the weld spot, say); each test
-then draws its variant, with the given weights, from the campaign seed.  The situations are the value combinations the
-coverage is measured over: pairs of variables and single variables, in named
-groups (walking to the welder, reaching across the workbench), plus every
-phase of every factor.
+then draws its variant, with the given weights, from the campaign seed.  The
+situations are the value combinations the coverage is measured over: pairs
+of variables and single variables, in named groups (walking to the welder,
+reaching across the workbench), plus every phase of every factor.
 """
 
 from __future__ import annotations
@@ -59,13 +59,15 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
         raise doc["format"].fail(repr(FORMAT))
     if doc["version"].value != 1:
         raise doc["version"].fail("1")
-    scenarios, weights = _scenarios(doc["scenario"])
+    items = _items(doc["scenario"])
+    scenarios, weights = _scenarios(doc["scenario"], items)
     if scenario_waits is None:
-        scenario_waits = _waits(scenarios[0], cell)
-        for item, other in zip(_items(doc["scenario"])[1:], scenarios[1:], strict=True):
-            if tuple(_waits(other, cell)) != tuple(scenario_waits):
+        waits = _waits(scenarios, cell)
+        scenario_waits = waits[0]
+        for item, other, names in zip(items[1:], scenarios[1:], waits[1:], strict=True):
+            if tuple(names) != tuple(scenario_waits):
                 raise item.fail(f"a variant with the named waits of {scenarios[0].name} ({', '.join(scenario_waits)})",
-                                f"{other.name} with {', '.join(_waits(other, cell)) or 'none'}")
+                                f"{other.name} with {', '.join(names) or 'none'}")
     names = tuple(scenario_waits)
     if not names:
         raise doc["scenario"].fail("a scenario with named waits (the test vector)", "none")
@@ -97,10 +99,10 @@ def _items(doc: Src) -> list[Src]:
     return doc.seq("a scenario file or a list of variants") if isinstance(doc.value, list) else [doc]
 
 
-def _scenarios(doc: Src) -> tuple[tuple[Path, ...], tuple[float, ...]]:
+def _scenarios(doc: Src, items: list[Src]) -> tuple[tuple[Path, ...], tuple[float, ...]]:
     """``scenario: FILE``, or ``scenario: [{file: FILE, weight: W}, ...]`` for a use case's variants."""
     files, weights = [], []
-    for item in _items(doc):
+    for item in items:
         if isinstance(item.value, dict):
             item.only("file", "weight")
             weight = item["weight"].number() if item.has("weight") else 1.0
@@ -121,13 +123,13 @@ def _scenarios(doc: Src) -> tuple[tuple[Path, ...], tuple[float, ...]]:
     return tuple(files), tuple(w / sum(weights) for w in weights)
 
 
-def _waits(scenario: Path, cell: Cell) -> dict[str, float]:
-    """A scenario's named waits, read against the cell's geometry (what run_graph will run it in)."""
+def _waits(scenarios: tuple[Path, ...], cell: Cell) -> list[dict[str, float]]:
+    """Each scenario's named waits, read against the cell's geometry (what run_graph will run it in)."""
     from cobot_twin.core.config import load_cell_config
     from cobot_twin.core.scenario import load_scenario
 
     geometry = load_cell_config(config_dir() / "cell.yaml")
-    return load_scenario(scenario, geometry, set(cell.process.constants)).waits
+    return [load_scenario(s, geometry, set(cell.process.constants)).waits for s in scenarios]
 
 
 def _groups(doc: Src, variables: set[str]) -> tuple[Group, ...]:
