@@ -3,7 +3,7 @@
 Every command is guarded by the factor's phase, so all options of all active
 factors are enabled at once: they are the MDP's nondeterministic choices.
 A mitigation switches the safety mode down the risk gradient, switches the
-activity (synchronised with the actors, :mod:`.actors`) and the safety
+activity (synchronised with the actors, :mod:`.modules`) and the safety
 function on; once the detection is gone the factor is mitigated.  A
 resumption switches the safety function off and the safety mode back, to
 the most restrictive of its own target and of what the other factors of the
