@@ -2,9 +2,11 @@
 
 It reads the monitored channels of the risk model's interface and nothing
 else (never the ground truth), turns them into the controller's observation
-with the bindings, lets cobot_safety.controller.adapter decide, and publishes
-the decisions on the command channels and its risk state (every step: the
-devices' watchdogs listen to it).
+with the bindings, lets cobot_safety.controller.layer respond (the sensor
+watchdog and the chosen policy), and publishes the response on the command
+channels and its risk state (every step: the devices' watchdogs listen to
+it).  It collects a step's messages and hands them over with the step's
+time; nothing below it knows about steps.
 
 ``--controller FILE`` loads a policy table (default: the one shipped in
 config/controllers/default.json); ``none`` runs without a controller;
@@ -14,16 +16,13 @@ config/controllers/default.json); ``none`` runs without a controller;
 from __future__ import annotations
 
 import argparse
-import hashlib
 import importlib
 import time
-from pathlib import Path
 from typing import Any
 
 from cobot_msgs.msg import OperatorNotification, RiskState
 
-from cobot_safety.controller.adapter import ALWAYS_STOP, NONE, SafetyAdapter
-from cobot_safety.controller.table import PolicyTable
+from cobot_safety.controller.layer import Arrivals, SafetyLayer, load_policy
 from cobot_safety.interface.bindings import bind, check_table_encodings
 from cobot_safety.interface.convert import (
     commands_to_messages,
@@ -46,15 +45,6 @@ def message_class(type_name: str) -> Any:
     return getattr(importlib.import_module(f"{package}.msg"), name)
 
 
-def load_policy(spec: str | None, setup: Setup) -> tuple[PolicyTable | str, str, str | None]:
-    """(policy, description, sha256 of the table file)."""
-    if spec in (NONE, ALWAYS_STOP):
-        return spec, spec, None
-    path = Path(spec) if spec else setup.folder.joinpath(*DEFAULT_TABLE)
-    table = PolicyTable.load(path)
-    return table, str(path), hashlib.sha256(path.read_bytes()).hexdigest()
-
-
 class SafetyControllerNode(LockstepNode):
     phase = Phase.CONTROL
 
@@ -63,10 +53,11 @@ class SafetyControllerNode(LockstepNode):
         self.setup = setup = Setup.of(args)
         self.cell = setup.cell
         self.bindings = bind(self.cell)
-        policy, self.description, self.sha256 = load_policy(args.controller, setup)
-        if isinstance(policy, PolicyTable):
-            check_table_encodings(self.bindings, policy.encodings, self.description)
-        self.adapter = SafetyAdapter(self.cell, policy, setup.twin.sensor_timeout, setup.twin.settle_time)
+        chosen = load_policy(args.controller, setup.folder.joinpath(*DEFAULT_TABLE), self.cell, setup.twin.settle_time)
+        self.description, self.sha256 = chosen.description, chosen.sha256
+        if chosen.table is not None:
+            check_table_encodings(self.bindings, chosen.table.encodings, self.description)
+        self.layer = SafetyLayer(self.cell, chosen.policy, setup.twin.sensor_timeout)
         monitored = self.cell.risk.interface.monitored
         self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
         for var in monitored:
@@ -84,7 +75,7 @@ class SafetyControllerNode(LockstepNode):
                 self.commands[command.channel] = (self.publisher(message_class(topic.type), topic.name),
                                                   message_class(topic.type))
         self.risk = self.publisher(RiskState, setup.topic(Device.RISK_STATE))
-        self.sensor_channels = {self.bindings[s].status.channel: s for s in self.adapter.sensors}
+        self.sensor_channels = {self.bindings[s].status.channel: s for s in self.layer.sensors}
         self.started = False
         self.log: list[str] = []
         self.decision_wall_s: list[float] = []  # the decision itself: inputs to published requests
@@ -102,31 +93,31 @@ class SafetyControllerNode(LockstepNode):
                 changes.extend(observation_changes(self.bindings, channel, msg).items())
         if not self.started:
             view = {**model_initial(self.cell), **dict(changes)}
-            self.adapter.initialise(view)
+            self.layer.start(view)
             self.started = True
         reset = bool(inbox.all(self.t_reset))
-        decision = self.adapter.step(step.stamp_s, changes, heard, reset)
+        response = self.layer.respond(Arrivals(changes, heard, reset), step.stamp_s)
         stamp = self.stamp()
-        reason = ",".join(decision.actions) or ("; ".join(decision.events) if decision.events else "")
-        for out in commands_to_messages(self.bindings, decision.commands, self.get_name(), reason[:200]):
+        reason = ",".join(response.actions) or ("; ".join(response.events) if response.events else "")
+        for out in commands_to_messages(self.bindings, response.commands, self.get_name(), reason[:200]):
             publisher, cls = self.commands[out.channel]
             publisher.publish(fill(cls(), stamp, **out.fields))
         # every phase the turn went through (a trace shows detection as well as mitigation), the last
         # one also being the heartbeat that the devices' watchdogs wait for
-        for phases in [*decision.trail[:-1], self.adapter.phases]:
-            fields = risk_state_fields(self.cell, phases, self.adapter.safety_mode)
+        for phases in [*response.trail[:-1], self.layer.phases]:
+            fields = risk_state_fields(self.cell, phases, self.layer.safety_mode)
             self.risk.publish(fill(RiskState(), stamp, **fields))
-        if decision.commands:
+        if response.commands:
             self.decision_wall_s.append(time.perf_counter() - began)
             self.command_steps.append((step.step, time.monotonic()))
-        for line in decision.events + ([f"{', '.join(decision.actions)}"] if decision.actions else []):
+        for line in response.events + ([f"{', '.join(response.actions)}"] if response.actions else []):
             self.log.append(f"{step.stamp_s:.2f} s: {line}")
-            if decision.events:
+            if response.events:
                 self.get_logger().info(line)
 
     def summary(self) -> dict[str, Any]:
         return {**super().summary(), "controller": self.description, "sha256": self.sha256,
-                "unknown_observations": self.adapter.unknowns, "failsafe": self.adapter.failsafe, "log": self.log,
+                "unknown_observations": self.layer.policy.unknowns, "failsafe": self.layer.policy.failsafe, "log": self.log,
                 "decision_wall_s": self.decision_wall_s, "command_steps": self.command_steps}
 
 

@@ -23,7 +23,9 @@ class TableError(ValueError):
 
 
 @dataclass(frozen=True)
-class Decision:
+class TableEntry:
+    """What the controller does in one observation: a row of the table."""
+
     action: str
     set: tuple[tuple[str, int], ...]  # controlled variable -> new value
     phases: tuple[tuple[str, int], ...]  # factor phase variable -> new phase
@@ -32,11 +34,13 @@ class Decision:
 
 @dataclass
 class PolicyTable:
+    """Observation key -> entry, with the value names that make the file readable and checkable."""
+
     variables: tuple[str, ...]  # monitored variables, in key order
     phases: tuple[str, ...]  # phase variables, in key order
     controlled: tuple[str, ...]
     encodings: dict[str, list[str]]  # variable -> value names (index = value)
-    entries: dict[tuple[int, ...], Decision]
+    entries: dict[tuple[int, ...], TableEntry]
     meta: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -49,7 +53,8 @@ class PolicyTable:
         except KeyError as missing:
             raise KeyError(f"observation lacks {missing.args[0]!r}; needs {', '.join(self.key_names)}") from None
 
-    def lookup(self, observation: Mapping[str, int]) -> Decision | None:
+    def lookup(self, observation: Mapping[str, int]) -> TableEntry | None:
+        """The entry for an observation; None where the verified model never reaches it."""
         return self.entries.get(self.key(observation))
 
     # -------------------------------------------------------------- json
@@ -68,22 +73,22 @@ class PolicyTable:
         return text
 
     def to_json(self) -> dict[str, Any]:
-        entries = []
-        for key, decision in sorted(self.entries.items()):
+        rows = []
+        for key, entry in sorted(self.entries.items()):
             observation = {n: self._name(n, v) for n, v in zip(self.key_names, key, strict=True)}
-            entries.append({
+            rows.append({
                 "observation": observation,
-                "action": decision.action,
-                "set": {n: self._name(n, v) for n, v in decision.set},
-                "phases": {n: self._name(n, v) for n, v in decision.phases},
-                "ends_turn": decision.ends_turn,
+                "action": entry.action,
+                "set": {n: self._name(n, v) for n, v in entry.set},
+                "phases": {n: self._name(n, v) for n, v in entry.phases},
+                "ends_turn": entry.ends_turn,
             })
         return {
             "format": FORMAT, "version": VERSION, **self.meta,
             "observation": {"variables": list(self.variables), "phases": list(self.phases)},
             "controlled": list(self.controlled),
             "encodings": self.encodings,
-            "entries": entries,
+            "entries": rows,
         }
 
     def write(self, path: Path) -> None:
@@ -125,13 +130,13 @@ class PolicyTable:
                 key = tuple(table._value(n, obs[n], at) for n in table.key_names)
                 sets = tuple((n, table._value(n, v, at)) for n, v in entry["set"].items())
                 moves = tuple((n, table._value(n, v, at)) for n, v in entry["phases"].items())
-                decision = Decision(str(entry["action"]), sets, moves, bool(entry["ends_turn"]))
+                row = TableEntry(str(entry["action"]), sets, moves, bool(entry["ends_turn"]))
             except (KeyError, TypeError, AttributeError) as exc:
                 raise TableError(f"{at}: expected observation, action, set, phases and ends_turn, missing {exc}") from None
             for n, _ in sets:
                 if n not in controlled:
                     raise TableError(f"{at}: set: expected controlled variables {list(controlled)}, found {n!r}")
-            if key in table.entries and table.entries[key] != decision:
+            if key in table.entries and table.entries[key] != row:
                 raise TableError(f"{at}: two different decisions for the same observation {obs}")
-            table.entries[key] = decision
+            table.entries[key] = row
         return table

@@ -22,7 +22,7 @@ from typing import Mapping
 import numpy as np
 
 from cobot_safety import __version__ as tool_version
-from cobot_safety.controller.table import Decision, PolicyTable
+from cobot_safety.controller.table import PolicyTable, TableEntry
 from cobot_safety.model import names
 from cobot_safety.model.cell import TOKEN_VARIABLE, TURN_VARIABLE, Cell
 from cobot_safety.synthesis.design_space import describe
@@ -105,7 +105,7 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
                 f"controller action {action} changes {', '.join(sorted(illegal))}, which the interface does not let it control "
                 f"(state {_describe(vals, state)})"
             )
-        decision = Decision(
+        decision = TableEntry(
             action,
             tuple((n, changed[n]) for n in cell.risk.interface.controlled if n in changed),
             tuple((n, changed[n]) for n in phases if n in changed),

@@ -8,7 +8,7 @@ from typing import Callable
 
 import pytest
 
-from cobot_safety.controller.core import Controller, Step, Unknown
+from cobot_safety.controller.core import Controller, Move, Unknown
 from cobot_safety.controller.table import PolicyTable, TableError
 from cobot_safety.model.cell import TURN_VARIABLE, Cell, load_cell
 from cobot_safety.synthesis.design_space import parse_controller
@@ -37,8 +37,7 @@ def test_replay_takes_the_models_actions_in_every_reachable_controller_state(ext
     replayed = 0
     for state in extraction.choice_of_state:
         observation = {n: int(vals[n][state]) for n in table.key_names}
-        controller = Controller(table, observation)
-        controller.risk = {p: observation[p] for p in table.phases}
+        controller = Controller(table, observation, risk={p: observation[p] for p in table.phases})
         steps = controller.take_turn()
         # follow the model under the extracted policy until the controller's turn ends
         s, expected = state, []
@@ -48,7 +47,7 @@ def test_replay_takes_the_models_actions_in_every_reachable_controller_state(ext
             s = _successor(extraction, row)
             if vals[TURN_VARIABLE][s] != 0:
                 break
-        assert [st.action for st in steps if isinstance(st, Step)] == expected, state
+        assert [st.action for st in steps if isinstance(st, Move)] == expected, state
         if vals[TURN_VARIABLE][s] != 0:
             assert controller.observation() == {n: int(vals[n][s]) for n in table.key_names}, state
         replayed += 1
