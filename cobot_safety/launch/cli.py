@@ -14,8 +14,9 @@ import sys
 
 from cobot_safety.launch.domain import DomainUnavailableError, environment_note, lease_domain_id
 from cobot_safety.launch.graph_probe import RclpyGraphProbe
+from cobot_safety.launch.result import LaunchOptions
 from cobot_safety.launch.spec import NodeSpec, SpecError, module_node
-from cobot_safety.launch.supervisor import LaunchOptions, run_launch
+from cobot_safety.launch.supervisor import run_launch
 
 EXIT_USAGE = 2
 

@@ -9,7 +9,7 @@ import signal
 import pytest
 from launcher_run import LauncherRun, process_alive
 
-from cobot_safety.launch.supervisor import EXIT_DISCOVERY_TIMEOUT, EXIT_NODE_FAILED
+from cobot_safety.launch.result import EXIT_DISCOVERY_TIMEOUT, EXIT_NODE_FAILED
 
 LISTENER = "mode_listener=demo_listener"
 SENSOR = "distance_sensor=demo_sensor --rate 5"

@@ -1,0 +1,97 @@
+"""What a launch is bounded by and what it reports: the options, each child's end, the result.
+
+Kept apart from the supervising loop so that a caller (run_graph's
+separate-process host, cobot-launch) reads the result types without the
+process handling, and the exit codes have one home.
+"""
+
+from __future__ import annotations
+
+import signal
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+from cobot_safety.launch.children import describe_returncode
+
+EXIT_OK = 0
+EXIT_NODE_FAILED = 1
+EXIT_DISCOVERY_TIMEOUT = 3
+
+# Exit statuses that count as a clean stop once we asked a node to stop.
+CLEAN_STOP_CODES = {0, -signal.SIGINT, -signal.SIGTERM, 128 + signal.SIGINT, 128 + signal.SIGTERM}
+
+
+class StopCause(StrEnum):
+    """What ended a child: itself, or the last signal the launcher sent it (the log prints the value)."""
+
+    ITSELF = "itself"
+    SIGINT = "SIGINT"
+    SIGTERM = "SIGTERM"
+    SIGUSR1 = "SIGUSR1"  # the stack dump just before SIGKILL
+    SIGKILL = "SIGKILL"
+
+
+@dataclass(frozen=True)
+class LaunchOptions:
+    """Bounds of a launch. Every wait is bounded; none of them sleeps blindly."""
+
+    discovery_timeout_s: float = 20.0
+    duration_s: float | None = None  # None: run until a signal or a node ends
+    sigint_timeout_s: float = 5.0
+    sigterm_timeout_s: float = 3.0
+    poll_interval_s: float = 0.05
+    # The node whose clean exit ends the run (the lockstep clock); the others may then
+    # exit on their own too.  None: any exit ends the run as a failure.
+    lead: str | None = None
+
+    def __post_init__(self) -> None:
+        for name in (
+            "discovery_timeout_s",
+            "sigint_timeout_s",
+            "sigterm_timeout_s",
+            "poll_interval_s",
+        ):
+            value = getattr(self, name)
+            if not value > 0:
+                raise ValueError(f"expected {name} > 0, found {value}")
+        if self.duration_s is not None and not self.duration_s >= 0:
+            raise ValueError(f"expected duration_s >= 0 or None, found {self.duration_s}")
+
+    @property
+    def shutdown_bound_s(self) -> float:
+        """Longest a shutdown can take: SIGINT wait, SIGTERM wait, SIGKILL reap."""
+        return self.sigint_timeout_s + self.sigterm_timeout_s + 2.0
+
+
+@dataclass(frozen=True)
+class ChildOutcome:
+    """How one child ended."""
+
+    name: str
+    pid: int
+    returncode: int | None
+    stopped_by: StopCause
+
+    @property
+    def how(self) -> str:
+        if self.returncode is None:
+            return "still running after SIGKILL"
+        return describe_returncode(self.returncode)
+
+
+@dataclass
+class LaunchResult:
+    """What happened, for the caller to print or act on."""
+
+    exit_code: int
+    reason: str
+    domain_id: int
+    discovery_s: float | None = None
+    outcomes: list[ChildOutcome] = field(default_factory=list)
+    failed_nodes: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.exit_code == EXIT_OK
+
+
