@@ -13,13 +13,21 @@ import signal
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
+from enum import StrEnum
 
 FAULT = re.compile(r"^(kill|silence):([A-Za-z][A-Za-z0-9_]*)@([0-9]+(?:\.[0-9]*)?)$")
 
 
+class FaultKind(StrEnum):
+    """The faults --fault knows; the value is how the command line spells it."""
+
+    KILL = "kill"  # the node ends (its process gets SIGKILL; composed, it is destroyed)
+    SILENCE = "silence"  # a sensor node runs on but publishes nothing
+
+
 @dataclass(frozen=True)
 class Fault:
-    kind: str
+    kind: FaultKind
     node: str
     at: float
 
@@ -28,7 +36,7 @@ def parse_fault(text: str) -> Fault:
     m = FAULT.match(text)
     if not m:
         raise ValueError(f"--fault: expected kill:NODE@SECONDS or silence:NODE@SECONDS, found {text!r}")
-    return Fault(m.group(1), m.group(2), float(m.group(3)))
+    return Fault(FaultKind(m.group(1)), m.group(2), float(m.group(3)))
 
 
 class SimTimeWatcher:
@@ -74,7 +82,7 @@ class Killer:
     """Kills the processes of ``kill`` faults when sim time passes their time."""
 
     def __init__(self, faults: list[Fault], now: Callable[[], float]) -> None:
-        self.pending = [f for f in faults if f.kind == "kill"]
+        self.pending = [f for f in faults if f.kind is FaultKind.KILL]
         self.now = now
         self.killed: set[str] = set()
         self.times: dict[str, float] = {}  # node -> sim time of the kill

@@ -10,8 +10,19 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from cobot_safety.sim.protocol import Counts, Declaration, Phase, Plan
+
+
+class ClockState(StrEnum):
+    """Where the lockstep run is (str-valued, so that a log line shows the plain name)."""
+
+    COLLECT = "collect"  # waiting for every member's declaration
+    MATCH = "match"  # waiting until every member's endpoints are matched
+    RUN = "run"  # stepping, phase by phase
+    STOP = "stop"  # waiting for the members' last acknowledgements
+    DONE = "done"  # finished; nothing more happens
 
 
 @dataclass(frozen=True)
@@ -67,7 +78,7 @@ Action = SendMatch | SendStep | SendStop | Finished
 @dataclass
 class ClockCore:
     settings: ClockSettings
-    state: str = "collect"
+    state: ClockState = ClockState.COLLECT
     declarations: dict[str, Declaration] = field(default_factory=dict)
     counts: Counts = field(default_factory=Counts)
     dropped: dict[str, str] = field(default_factory=dict)  # member -> why
@@ -86,21 +97,21 @@ class ClockCore:
 
     # ------------------------------------------------------------ inputs
     def declare(self, declaration: Declaration) -> None:
-        if declaration.member in self.settings.members and self.state == "collect":
+        if declaration.member in self.settings.members and self.state is ClockState.COLLECT:
             self.declarations[declaration.member] = declaration
 
     def matched(self, member: str) -> None:
-        if self.state == "match":
+        if self.state is ClockState.MATCH:
             self.waiting_for.discard(member)
 
     def done(self, member: str, step: int, phase: int, counts: dict[str, int]) -> None:
         self.counts.report(member, counts)
-        if self.state == "run" and step == self.step and self.plan is not None and phase == self.current_phase:
+        if self.state is ClockState.RUN and step == self.step and self.plan is not None and phase == self.current_phase:
             self.waiting_for.discard(member)
 
     def stopped(self, member: str, counts: dict[str, int]) -> None:
         self.counts.report(member, counts)
-        if self.state == "stop":
+        if self.state is ClockState.STOP:
             self.waiting_for.discard(member)
 
     def request_stop(self, reason: str) -> None:
@@ -144,15 +155,15 @@ class ClockCore:
                 return out
             out.append(action)
             if isinstance(action, Finished):
-                self.state = "done"
+                self.state = ClockState.DONE
                 return out
 
-    def _enter(self, state: str, now: float) -> None:
+    def _enter(self, state: ClockState, now: float) -> None:
         self.state, self.state_since = state, now
 
     def _advance(self, now: float) -> Action | None:
         waited = now - (self.state_since if self.state_since is not None else now)
-        if self.state == "collect":
+        if self.state is ClockState.COLLECT:
             missing = sorted(set(self.settings.members) - set(self.declarations) - set(self.dropped))
             if missing:
                 if waited > self.settings.declare_timeout_s:
@@ -164,18 +175,18 @@ class ClockCore:
             if conflicts:
                 return Finished(False, "members disagree on topic types: " + "; ".join(conflicts))
             self.waiting_for = self.live_members()
-            self._enter("match", now)
+            self._enter(ClockState.MATCH, now)
             return SendMatch(self.plan)
-        if self.state == "match":
+        if self.state is ClockState.MATCH:
             if self.waiting_for:
                 if waited > self.settings.match_timeout_s:
                     return Finished(False, f"endpoints not matched within {self.settings.match_timeout_s:g} s: "
                                            + ", ".join(sorted(self.waiting_for)))
                 return None
-            self._enter("run", now)
+            self._enter(ClockState.RUN, now)
             self.run_started_wall = now
             return self._start_phase(0)
-        if self.state == "run":
+        if self.state is ClockState.RUN:
             if self.waiting_for:
                 return None
             assert self.plan is not None
@@ -195,7 +206,7 @@ class ClockCore:
                 return None
             self.step += 1
             return self._start_phase(0)
-        if self.state == "stop":
+        if self.state is ClockState.STOP:
             if self.waiting_for and waited <= self.settings.stop_timeout_s:
                 return None
             late = sorted(self.waiting_for)
@@ -214,5 +225,5 @@ class ClockCore:
 
     def _stop(self, now: float) -> SendStop:
         self.waiting_for = self.live_members()
-        self._enter("stop", now)
+        self._enter(ClockState.STOP, now)
         return SendStop(self.counts.totals())

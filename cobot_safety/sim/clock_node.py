@@ -25,6 +25,7 @@ from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.sim.clock_core import (
     ClockCore,
     ClockSettings,
+    ClockState,
     Finished,
     SendMatch,
     SendStep,
@@ -110,7 +111,7 @@ class ClockNode(Node):
         after = (self.core.state, self.core.step, self.core.phase_index, len(self.core.waiting_for))
         if after != before:
             self._waiting_since = now
-        elif self.core.waiting_for and self.core.state in ("run", "stop"):
+        elif self.core.waiting_for and self.core.state in (ClockState.RUN, ClockState.STOP):
             self._check_members(now)
 
     def _act(self, action: Any, now: float) -> None:
