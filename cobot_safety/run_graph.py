@@ -114,9 +114,9 @@ def _options(args: argparse.Namespace) -> tuple[GraphOptions, dict[str, Any]]:
     recorded = topics.remapped(args.remap)  # the names the bag holds
     checker = None
     if args.verify or args.props:
-        from cobot_safety.verify.run import make_setup
+        from cobot_safety.verify.run import verify_plan
 
-        checker = make_setup(args.props, recorded)
+        checker = verify_plan(args.props, recorded)
     return opts, {"topics": recorded, "scenario": scenario, "faults": faults, "verify": checker}
 
 

@@ -144,9 +144,9 @@ def _summary(stdout: str) -> dict[str, Any] | None:
 
 def trace_of(bag: Path) -> Trace:
     """A test's bag as the verifier reads it (the shipped interface and properties)."""
-    from cobot_safety.verify.run import load, setup
+    from cobot_safety.verify.run import load, shipped_plan
 
-    trace, _ = load(bag, setup())
+    trace, _ = load(bag, shipped_plan())
     return trace
 
 
@@ -159,12 +159,12 @@ def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
     from cobot_safety.bags import typestore
     from cobot_safety.interface.topics import Device
     from cobot_safety.paths import config_file
-    from cobot_safety.verify.run import setup
+    from cobot_safety.verify.run import shipped_plan
     from cobot_twin.core.config import load_cell_config
     from cobot_twin.core.human import JOINTS
 
     tip = load_cell_config(config_file("cell.yaml")).weld_tip
-    topic = setup().topics[Device.HUMANS].absolute
+    topic = shipped_plan().topics[Device.HUMANS].absolute
     x, y = JOINTS.index("base_x"), JOINTS.index("base_y")
     store, out = typestore(), {}
     with Reader(bag) as reader:

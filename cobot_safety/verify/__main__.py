@@ -39,12 +39,12 @@ def parser() -> argparse.ArgumentParser:
 
 def _one(job: tuple[str, str | None, str | None, str]) -> tuple[str, dict | None, str | None]:
     """Verify one bag in a worker: (bag, result as JSON with its text, error)."""
-    from cobot_safety.verify.run import lines, setup, verify
+    from cobot_safety.verify.run import lines, shipped_plan, verify
     from cobot_safety.verify.trace import BadBag
 
     bag, props, interface, controller = job
     try:
-        result = verify(Path(bag), setup(props, interface, controller))
+        result = verify(Path(bag), shipped_plan(props, interface, controller))
     except BadBag as exc:
         return bag, None, str(exc)
     return bag, {**result.to_json(), "_text": lines(result)}, None
@@ -55,10 +55,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.jobs < 1:
         print(f"verify: error: --jobs: expected at least 1, found {args.jobs}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from cobot_safety.verify.run import setup
+    from cobot_safety.verify.run import shipped_plan
 
     try:
-        setup(args.props, args.interface, args.controller_name)  # a bad property file is one error, not one per bag
+        shipped_plan(args.props, args.interface, args.controller_name)  # a bad property file is one error, not one per bag
     except (ModelError, ConfigNotFound) as exc:
         print(f"verify: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

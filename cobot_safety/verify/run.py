@@ -22,7 +22,9 @@ DEFAULT_PROPERTIES = ("properties", "runtime.yaml")
 
 
 @dataclass(frozen=True)
-class Setup:
+class VerifyPlan:
+    """What verifying a bag needs, made once for many bags: the model, the topic names, the properties."""
+
     cell: Cell
     topics: InterfaceMap
     bindings: dict
@@ -35,21 +37,22 @@ def _cell() -> Cell:
     return load_cell(config_dir() / "workcell" / "risk-model.yaml")
 
 
-def make_setup(props: Path | None, topics: InterfaceMap, controller: str = SAFETY_CONTROLLER) -> Setup:
+def verify_plan(props: Path | None, topics: InterfaceMap, controller: str = SAFETY_CONTROLLER) -> VerifyPlan:
     """The model, a topic map (a run's own, remapped) and the properties (ModelError on a bad file)."""
     cell = _cell()
     bindings = bind(cell)
     known = set(definitions(cell, {})) | event_names(cell)
     names = trace_variables(cell, bindings) | set(constants(cell))
     properties = load_properties(props or config_dir().joinpath(*DEFAULT_PROPERTIES), known, names)
-    return Setup(cell, topics, bindings, properties, controller)
+    return VerifyPlan(cell, topics, bindings, properties, controller)
 
 
 @lru_cache(maxsize=8)
-def setup(props: str | None = None, interface: str | None = None, controller: str = SAFETY_CONTROLLER) -> Setup:
-    """As make_setup, with the topic map read from an interface file (default config/interface.yaml)."""
+def shipped_plan(props: str | None = None, interface: str | None = None,
+                 controller: str = SAFETY_CONTROLLER) -> VerifyPlan:
+    """As verify_plan, with the topic map read from an interface file (default config/interface.yaml)."""
     topics = load_interface(Path(interface) if interface else config_dir() / "interface.yaml", _cell())
-    return make_setup(Path(props) if props else None, topics, controller)
+    return verify_plan(Path(props) if props else None, topics, controller)
 
 
 @dataclass
@@ -67,7 +70,7 @@ class BagResult:
                 "signals": self.signals, "change_points": self.change_points, "seconds": round(self.seconds, 4)}
 
 
-def load(bag: Path, s: Setup) -> tuple[Trace, Signals]:
+def load(bag: Path, s: VerifyPlan) -> tuple[Trace, Signals]:
     """Read a bag and check that it has every variable the properties need (BadBag if not)."""
     trace = read_trace(bag, s.cell, s.topics, s.bindings, s.controller)
     signals = Signals(s.cell, trace, s.properties.signals, s.properties.alive_within)
@@ -83,7 +86,7 @@ def load(bag: Path, s: Setup) -> tuple[Trace, Signals]:
     return trace, signals
 
 
-def verify(bag: Path, s: Setup, started: float | None = None) -> BagResult:
+def verify(bag: Path, s: VerifyPlan, started: float | None = None) -> BagResult:
     started = time.perf_counter() if started is None else started
     trace, signals = load(bag, s)
     used = {n for p in s.properties.properties for n in atoms(p.formula)}

@@ -53,10 +53,10 @@ def verify(bags: list[Path], jobs: int) -> tuple[float, list[dict]]:
 def dense(bag: Path, name: str, step: float) -> tuple[int, float, int, float]:
     """One property on change points and on samples every ``step``: (points, seconds, samples, seconds)."""
     from cobot_safety.verify.check import DT
-    from cobot_safety.verify.run import load, setup
+    from cobot_safety.verify.run import load, shipped_plan
     from cobot_safety.verify.signals import atoms
 
-    s = setup()
+    s = shipped_plan()
     prop = next(p for p in s.properties.properties if p.name == name)
     trace, signals = load(bag, s)
     data = {n: signals.get(n) for n in atoms(prop.formula)}

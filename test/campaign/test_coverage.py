@@ -8,7 +8,7 @@ from verify.story import Story, write
 from cobot_safety.campaign.coverage import all_combos, measure, names, shown
 from cobot_safety.campaign.reachable import reachable_sets
 from cobot_safety.campaign.session import default_table
-from cobot_safety.verify.run import load, setup
+from cobot_safety.verify.run import load, shipped_plan
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +29,7 @@ def test_the_model_reaches_what_the_use_case_is_about(cell, reachable) -> None:
 
 
 def test_a_trace_shows_combinations_from_each_variables_first_message_on(tmp_path, cell) -> None:
-    trace, _ = load(write(tmp_path / "bag", Story()), setup())
+    trace, _ = load(write(tmp_path / "bag", Story()), shipped_plan())
     lgt = {names(cell, ("ract", "lgtBar"), v) for v in shown(trace, ("ract", "lgtBar"))}
     assert lgt == {("exchWrkp", "0"), ("exchWrkp", "1")}
     phases = {names(cell, ("HRWp",), v)[0] for v in shown(trace, ("HRWp",))}
@@ -39,7 +39,7 @@ def test_a_trace_shows_combinations_from_each_variables_first_message_on(tmp_pat
 
 
 def test_measure_counts_only_what_the_model_reaches(tmp_path, cell, campaign_u, reachable) -> None:
-    trace, _ = load(write(tmp_path / "bag", Story()), setup())
+    trace, _ = load(write(tmp_path / "bag", Story()), shipped_plan())
     combos = all_combos(campaign_u, cell)
     coverage = measure(campaign_u, cell, reachable, {1: {c: shown(trace, c) for c in combos}, 2: {}})
     covered, total = coverage.situation_totals()

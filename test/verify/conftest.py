@@ -7,14 +7,14 @@ from pathlib import Path
 
 import pytest
 
-from cobot_safety.verify.run import Setup, setup
+from cobot_safety.verify.run import VerifyPlan, shipped_plan
 
 from .story import Story, write
 
 
 @pytest.fixture(scope="session")
-def shipped() -> Setup:
-    return setup()
+def shipped() -> VerifyPlan:
+    return shipped_plan()
 
 
 @pytest.fixture

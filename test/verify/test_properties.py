@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from cobot_safety.model.source import ModelError
-from cobot_safety.verify.run import make_setup, verify
+from cobot_safety.verify.run import verify, verify_plan
 
 HEAD = "format: cobot-runtime-properties\nversion: 1\n"
 
@@ -19,7 +19,7 @@ def write(tmp_path: Path, body: str) -> Path:
 
 
 def load(tmp_path: Path, body: str, shipped):
-    return make_setup(write(tmp_path, body), shipped.topics)
+    return verify_plan(write(tmp_path, body), shipped.topics)
 
 
 def test_the_defaults_translate_table_3_for_every_factor(shipped) -> None:
