@@ -29,12 +29,11 @@ from cobot_safety.campaign.coverage import Combo, shown
 from cobot_safety.campaign.store import RESULT, Plan, folder_of, write_json
 from cobot_safety.campaign.vectors import TestVector
 from cobot_safety.model.cell import Cell
+from cobot_safety.run.summary import RunSummary
 from cobot_safety.verify.trace import Trace
 
 PR_SET_PDEATHSIG = 1
 RUN_TIMEOUT_S = 900.0
-SUMMARY_KEYS = ("accidents", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
-                "wall_seconds", "run_wall_seconds", "real_time_factor", "lost", "dropped", "reason", "ok")
 
 
 def combo_key(combo: Combo) -> str:
@@ -107,38 +106,43 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
         "seed": vector.seed, "command": shlex.join(["python", *command[1:]]), "rerun": rerun, "exit_code": exit_code,
         "seconds": {"test": round(wall, 3)}, "failures": [], "shown": {}, "error": None}
     summary = _summary(stdout)
-    if summary is None or "verification" not in summary or summary["verification"].get("verdict") == "BAD INPUT":
+    verification = summary.verification if summary is not None else None
+    if summary is None or verification is None or verification.get("verdict") == "BAD INPUT":
         tail = (folder / "log.txt").read_text()[-1500:]
-        reason = (summary or {}).get("verification", {}).get("error") or f"run_graph exited {exit_code}"
+        reason = (verification or {}).get("error") or f"run_graph exited {exit_code}"
         result.update(status="error", error=f"{reason}; the end of its log:\n{tail}")
     else:
-        verification = summary["verification"]
-        result["summary"] = {k: summary.get(k) for k in SUMMARY_KEYS}
+        result["summary"] = summary.figures()
         result["verification"] = verification
-        result["seconds"].update(run=summary.get("run_wall_seconds"), verify=verification.get("seconds"))
+        result["seconds"].update(run=summary.run_wall_seconds, verify=verification.get("seconds"))
         trace = trace_of(folder / "bag")
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
         result["timeline"] = timeline(trace, cell)
         bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
         where = _distances(folder / "bag") if bad else {}
         result["failures"] = [failure(p, trace, cell, where) for p in bad]
-        run_ok = bool(summary.get("ok")) and not summary.get("lost")
+        run_ok = summary.ok and not summary.lost
         result["status"] = "passed" if verification["verdict"] == "PASS" and run_ok else "failed"
         if not run_ok:
             result["failures"].insert(0, {"property": "the run", "factor": None, "verdict": "FAIL", "time": None,
-                                          "situation": f"{summary.get('reason')}; lost {summary.get('lost')}"})
+                                          "situation": f"{summary.reason}; lost {summary.lost}"})
     snapshots = folder / "snapshots"
     result["snapshots"] = sorted(p.name for p in snapshots.glob("*.png")) if snapshots.is_dir() else []
     write_json(folder / RESULT, result)
     return result
 
 
-def _summary(stdout: str) -> dict[str, Any] | None:
+def _summary(stdout: str) -> RunSummary | None:
+    """The run's summary: run_graph's last JSON line (None if it printed none, or not a summary)."""
     for line in reversed(stdout.strip().splitlines()):
         try:
-            return json.loads(line)
+            data = json.loads(line)
         except json.JSONDecodeError:
             continue
+        try:
+            return RunSummary.from_json(data)
+        except (KeyError, TypeError, AttributeError):
+            return None
     return None
 
 

@@ -10,22 +10,15 @@ from __future__ import annotations
 
 import importlib
 import os
-import time
-from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from cobot_safety.launch.child_env import ros_isolation
-from cobot_safety.run.faults import Fault
 from cobot_safety.run.graph import CLOCK, Node
+from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
+from cobot_safety.run.plan import RunPlan
+from cobot_safety.sim.clock_core import ClockState
 from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
-
-
-@dataclass
-class ComposedResult:
-    ok: bool
-    reason: str
-    killed: dict[str, float] = field(default_factory=dict)  # node -> sim time of the kill
-    discovery_s: float = 0.0
 
 
 def _make(node: Node) -> tuple[Any, Any]:
@@ -36,18 +29,18 @@ def _make(node: Node) -> tuple[Any, Any]:
     return module.NODE(args, name=node.name), args
 
 
-def run_composed(nodes: list[Node], domain_id: int, remaps: list[str], stop: StopFlag, faults: list[Fault]) -> ComposedResult:
+def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFlag) -> RunOutcome:
     import rclpy
     from rclpy.experimental.events_executor import EventsExecutor
     from rclpy.signals import SignalHandlerOptions
 
     for key, value in ros_isolation(domain_id, os.environ).items():
         os.environ[key] = value
-    ros_args = ["--ros-args", *[x for r in remaps for x in ("-r", r)]] if remaps else []
+    ros_args = ["--ros-args", *[x for r in plan.remaps for x in ("-r", r)]] if plan.remaps else []
     rclpy.init(args=["compose", *ros_args], domain_id=domain_id, signal_handler_options=SignalHandlerOptions.NO)
     made: dict[str, tuple[Any, Any]] = {}
-    started = time.monotonic()
-    result = ComposedResult(False, "not started")
+    killed: dict[str, float] = {}
+    ok, reason = False, "not started"
     try:
         for node in nodes:
             made[node.name] = _make(node)
@@ -58,7 +51,7 @@ def run_composed(nodes: list[Node], domain_id: int, remaps: list[str], stop: Sto
         executor = EventsExecutor()
         for n, _ in made.values():
             executor.add_node(n)
-        kills = sorted((f for f in faults if f.kind == "kill"), key=lambda f: f.at)
+        kills = plan.kills
         alive = dict(made)
         while not stop.is_set() and clock.finished is None:
             executor.spin_once(timeout_sec=SLICE_S)
@@ -66,29 +59,28 @@ def run_composed(nodes: list[Node], domain_id: int, remaps: list[str], stop: Sto
                 if name != CLOCK:
                     n.poll()
             clock.poll()
-            while kills and clock.core.sim_time_s >= kills[0].at and clock.core.state == "run":
+            while kills and clock.core.sim_time_s >= kills[0].at and clock.core.state is ClockState.RUN:
                 fault = kills.pop(0)
                 if fault.node in alive:
                     n, args = alive.pop(fault.node)
                     executor.remove_node(n)
                     _finish(n, args)
-                    result.killed[fault.node] = round(clock.core.sim_time_s, 3)
+                    killed[fault.node] = round(clock.core.sim_time_s, 3)
         flush([n._ack for n, _ in alive.values() if hasattr(n, "_ack")])
         if clock.finished is None:
-            result = ComposedResult(False, "stopped by a signal", result.killed)
+            reason = "stopped by a signal"
         else:
-            result = ComposedResult(clock.finished.ok, clock.finished.reason, result.killed)
+            ok, reason = clock.finished.ok, clock.finished.reason
         for n, args in alive.values():
             executor.remove_node(n)
             _finish(n, args)
         executor.shutdown() if hasattr(executor, "shutdown") else None
     finally:
         rclpy.try_shutdown()
-    result.discovery_s = 0.0 if not made else time.monotonic() - started
-    return result
+    return RunOutcome(ok, reason, 0 if ok else EXIT_FAILED, 1, killed)
 
 
 def _finish(node: Any, args: Any) -> None:
     if getattr(args, "summary", None):
-        write_summary(__import__("pathlib").Path(args.summary), node.summary())
+        write_summary(Path(args.summary), node.summary())
     node.destroy_node()

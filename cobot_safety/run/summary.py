@@ -1,103 +1,188 @@
-"""What a run did, read back from its bag (rosbags, no ROS): factors, accidents, modes, the cycle.
+"""The summary of a run: what run_graph prints, and what a campaign or a benchmark reads back.
 
-The summary comes from the recording, not from the nodes' memory, so a bag
-recorded on a real cell is summarised the same way.
+run_graph prints it as one JSON line (``--json``) or as text; the campaign
+runs run_graph as a child process and reads the line back with
+``RunSummary.from_json``, so the writer and every reader share one type
+instead of agreeing on some thirty string keys.  The JSON keys are the
+documented ones; a run whose bag is incomplete has no ``cycle_time``,
+``safety_modes``, ``hard_stops`` and ``phase_changes`` (and ``factors`` and
+``accidents`` are null), a run without ``--verify`` no ``verification``.
 """
 
 from __future__ import annotations
 
-from collections import Counter
-from dataclasses import dataclass, field
+import json
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from cobot_safety.bags import custom_data, typestore
-from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
-from cobot_safety.interface.topics import Channel, Device, InterfaceMap
+from cobot_safety.paths import ConfigNotFound, config_dir
+from cobot_safety.run.bag_summary import FactorOutcome, read_bag
+from cobot_safety.run.graph import CLOCK, SNOOPER, Node
+from cobot_safety.run.outcome import RunOutcome
+from cobot_safety.run.plan import RunPlan
 
-ACTIVE = (FactorPhase.ACT, FactorPhase.MIT1, FactorPhase.MIT2)  # detected, being mitigated
+if TYPE_CHECKING:
+    from cobot_safety.verify.run import VerifyPlan
 
-
-@dataclass
-class FactorOutcome:
-    activated: int = 0
-    mitigated: int = 0
-    resumed: int = 0
-
-    def to_json(self) -> dict[str, int]:
-        return {"activated": self.activated, "mitigated": self.mitigated, "resumed": self.resumed}
+PASS = "PASS"
+# what a run showed, without which run it was (what a campaign keeps of each test)
+FIGURES = ("accidents", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
+           "wall_seconds", "run_wall_seconds", "real_time_factor", "lost", "dropped", "reason", "ok")
 
 
-@dataclass
-class BagSummary:
-    recorded: dict[str, int]
+@dataclass(frozen=True)
+class RunSummary:
+    bag: str
+    seed: int
+    scenario: str
+    controller: str  # the policy table's path, "none", "always-stop" or "default"
+    nodes: list[str]
+    processes: int
+    composed: bool
+    ok: bool  # the hosts and the clock ended the run as planned
+    reason: str  # why the run ended
     sim_seconds: float
-    factors: dict[str, FactorOutcome]
-    phase_changes: list[tuple[float, str, str]]  # (time, factor, phase)
-    accidents: list[dict[str, Any]]
-    safety_modes: dict[str, float]  # seconds in each mode
-    mode_changes: list[tuple[float, str]]
+    wall_seconds: float  # run_graph from the first node's start to the last one's end
+    run_wall_seconds: float  # the lockstep stepping alone
+    real_time_factor: float | None
+    dropped: dict[str, str]  # member -> why it left the run
+    killed: dict[str, float]  # node -> sim time a kill fault ended it
+    recorded: dict[str, int]  # topic -> messages in the bag
+    lost: dict[str, Any]  # topic -> messages published but not recorded (or why the bag is incomplete)
     cycle_completed: bool
-    cycle_time: float | None
-    hard_stops: int
-    metadata: dict[str, str] = field(default_factory=dict)
-
-
-def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
-    from rosbags.rosbag2 import Reader
-
-    store = typestore()
-    risk_topic = topics[Device.RISK_STATE].absolute
-    accident_topic = topics[Device.ACCIDENTS].absolute
-    mode_topic = topics[Channel.MODE_STATUS].absolute
-    process_topic = topics[Device.PROCESS_STATUS].absolute
-    wanted = {risk_topic, accident_topic, mode_topic, process_topic, "/clock"}
-    recorded: Counter[str] = Counter()
-    last_phases: dict[str, int] = {}
-    factors: dict[str, FactorOutcome] = {}
-    changes: list[tuple[float, str, str]] = []
-    accidents: list[dict[str, Any]] = []
-    modes: list[tuple[float, str]] = []
+    # None when the snooper did not finish its bag: nothing below was read from it
+    accidents: list[dict[str, Any]] | None = None
+    factors: dict[str, FactorOutcome] | None = None
     cycle_time: float | None = None
-    end = 0.0
-    with Reader(path) as reader:
-        metadata = custom_data(path)
-        recorded.update({c.topic: 0 for c in reader.connections})
-        for connection, stamp, raw in reader.messages():
-            recorded[connection.topic] += 1
-            t = stamp * 1e-9
-            end = max(end, t)
-            if connection.topic not in wanted:
-                continue
-            msg = store.deserialize_cdr(raw, connection.msgtype)
-            if connection.topic == risk_topic:
-                for name, phase in zip(msg.factor_names, msg.phases, strict=True):
-                    outcome = factors.setdefault(name, FactorOutcome())
-                    before = last_phases.get(name, int(FactorPhase.INACT))
-                    if phase == before:
-                        continue
-                    last_phases[name] = int(phase)
-                    changes.append((round(t, 6), name, FactorPhase(phase).name))
-                    if phase in ACTIVE and before not in ACTIVE:
-                        outcome.activated += 1
-                    if phase == FactorPhase.MIT:
-                        outcome.mitigated += 1
-                    elif phase == FactorPhase.INACT and before in (FactorPhase.MIT, FactorPhase.RES):
-                        outcome.resumed += 1
-            elif connection.topic == accident_topic:
-                accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
-                                  "bodies": list(msg.bodies), "speed": round(float(msg.relative_speed), 3),
-                                  "description": msg.description})
-            elif connection.topic == mode_topic:
-                name = SafetyMode(msg.mode).name.lower()
-                if not modes or modes[-1][1] != name:
-                    modes.append((round(t, 6), name))
-            elif connection.topic == process_topic and msg.cycle_completed and cycle_time is None:
-                cycle_time = round(t, 3)
-    in_mode: Counter[str] = Counter()
-    for (t0, name), nxt in zip(modes, [*modes[1:], (end, "")], strict=True):
-        in_mode[name] += nxt[0] - t0
-    stops = sum(1 for _, name in modes if name == SafetyMode.STOPPED.name.lower())
-    return BagSummary(dict(sorted(recorded.items())), round(end, 6), factors, changes, accidents,
-                      {k: round(v, 3) for k, v in sorted(in_mode.items())}, modes, cycle_time is not None, cycle_time,
-                      stops, metadata)
+    safety_modes: dict[str, float] | None = None  # seconds in each mode
+    hard_stops: int | None = None
+    phase_changes: list[tuple[float, str, str]] | None = None  # (time, factor, phase)
+    verification: dict[str, Any] | None = None  # the verifier's JSON, with --verify
+
+    @property
+    def bag_read(self) -> bool:
+        return self.factors is not None
+
+    @property
+    def passed(self) -> bool:
+        """The run ended as planned, lost nothing, and (with --verify) every property holds."""
+        verdict = PASS if self.verification is None else self.verification.get("verdict")
+        return self.ok and not self.lost and verdict == PASS
+
+    def to_json(self) -> dict[str, Any]:
+        data: dict[str, Any] = {
+            "bag": self.bag, "seed": self.seed, "scenario": self.scenario, "controller": self.controller,
+            "nodes": list(self.nodes), "processes": self.processes, "composed": self.composed, "ok": self.ok,
+            "reason": self.reason, "sim_seconds": self.sim_seconds, "wall_seconds": self.wall_seconds,
+            "run_wall_seconds": self.run_wall_seconds, "real_time_factor": self.real_time_factor,
+            "dropped": dict(self.dropped), "killed": dict(self.killed), "recorded": dict(self.recorded),
+            "lost": dict(self.lost), "cycle_completed": self.cycle_completed, "accidents": self.accidents,
+            "factors": None if self.factors is None else {k: v.to_json() for k, v in sorted(self.factors.items())}}
+        if self.bag_read:
+            data.update(cycle_time=self.cycle_time, safety_modes=self.safety_modes, hard_stops=self.hard_stops,
+                        phase_changes=[list(c) for c in self.phase_changes or []])
+        if self.verification is not None:
+            data["verification"] = self.verification
+        return data
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> RunSummary:
+        factors = data["factors"]
+        changes = data.get("phase_changes")
+        return cls(
+            bag=data["bag"], seed=data["seed"], scenario=data["scenario"], controller=data["controller"],
+            nodes=list(data["nodes"]), processes=data["processes"], composed=data["composed"], ok=data["ok"],
+            reason=data["reason"], sim_seconds=data["sim_seconds"], wall_seconds=data["wall_seconds"],
+            run_wall_seconds=data["run_wall_seconds"], real_time_factor=data["real_time_factor"],
+            dropped=data["dropped"], killed=data["killed"], recorded=data["recorded"], lost=data["lost"],
+            cycle_completed=data["cycle_completed"], accidents=data["accidents"],
+            factors=None if factors is None else {k: FactorOutcome(**v) for k, v in factors.items()},
+            cycle_time=data.get("cycle_time"), safety_modes=data.get("safety_modes"), hard_stops=data.get("hard_stops"),
+            phase_changes=None if changes is None else [(t, f, p) for t, f, p in changes],
+            verification=data.get("verification"))
+
+    def figures(self) -> dict[str, Any]:
+        """The JSON of FIGURES (null where the bag did not give one)."""
+        data = self.to_json()
+        return {k: data.get(k) for k in FIGURES}
+
+    def dumps(self) -> str:
+        """The one JSON line run_graph prints with --json."""
+        return json.dumps(self.to_json(), sort_keys=True)
+
+    def lines(self) -> list[str]:
+        """The text run_graph prints without --json (the verifier's report goes below)."""
+        out = [f"cobot_safety twin: scenario {self.scenario}, seed {self.seed}, controller {_shown(self.controller)}",
+               f"  {len(self.nodes)} nodes in {self.processes} process(es); {self.sim_seconds:.1f} s sim in "
+               f"{self.run_wall_seconds:.1f} s wall ({self.real_time_factor}x real time); {self.reason}"]
+        if self.factors is not None:
+            for name, f in sorted(self.factors.items()):
+                out.append(f"  {name}: activated {f.activated}, mitigated {f.mitigated}, resumed {f.resumed}")
+            accidents = self.accidents or []
+            out.append(f"  accidents: {len(accidents)}" + "".join(f"\n    {a['time']:.2f} s {a['description']}" for a in accidents))
+            out.append(f"  cycle completed: {self.cycle_completed}" + (f" at {self.cycle_time:.1f} s" if self.cycle_time else ""))
+            out.append("  safety modes: " + ", ".join(f"{k} {v:.1f} s" for k, v in (self.safety_modes or {}).items()))
+        out.append(f"  bag: {self.bag} ({sum(self.recorded.values())} messages on {len(self.recorded)} topics, "
+                   + ("nothing lost" if not self.lost else f"LOST {self.lost}") + ")")
+        if self.dropped:
+            out.append("  left the run: " + "; ".join(f"{k}: {v}" for k, v in self.dropped.items()))
+        return out
+
+
+def _shown(controller: str) -> str:
+    """A controller file inside the installed configuration, as the checkout names it."""
+    try:
+        return "config/" + str(Path(controller).relative_to(config_dir()))
+    except (ValueError, ConfigNotFound):
+        return controller
+
+
+def _read(path: Path) -> dict[str, Any]:
+    """A node's own summary; empty when the node did not write one (it crashed, or was killed)."""
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return {}
+
+
+def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOutcome,
+              wall: float) -> tuple[RunSummary, list[str]]:
+    """The run's summary, from the hosts' outcome, the clock's and the snooper's own summaries and the bag;
+    and the verifier's report (the properties that did not pass), for the text output."""
+    opts = plan.graph
+    clock = _read(summaries / f"{CLOCK}.json")
+    snooper = _read(summaries / f"{SNOOPER}.json")
+    bag = Path(snooper.get("bag", str(opts.bag)))
+    sim = float(clock.get("sim_seconds", 0.0))
+    run_wall = float(clock.get("run_wall_seconds", 0.0))
+    common: dict[str, Any] = dict(
+        bag=str(bag), seed=opts.seed, scenario=plan.scenario, controller=opts.controller or "default",
+        nodes=[n.name for n in nodes], processes=outcome.processes, composed=plan.compose,
+        ok=bool(outcome.ok and clock.get("ok")), reason=clock.get("reason", outcome.reason), sim_seconds=sim,
+        wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
+        real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),
+        killed=outcome.killed)
+    if not (snooper.get("complete") and bag.exists()):
+        return RunSummary(**common, recorded=snooper.get("recorded", {}), cycle_completed=False,
+                          lost={"bag": "incomplete: the snooper did not finish"}), []
+    read = read_bag(bag, plan.topics)
+    published = snooper.get("published", {})
+    lost = {t: n - read.recorded.get(t, 0) for t, n in published.items() if read.recorded.get(t, 0) != n}
+    verification, report = _verify(bag, plan.checker) if plan.checker is not None else (None, [])
+    return RunSummary(**common, recorded=read.recorded, lost=lost, cycle_completed=read.cycle_completed,
+                      accidents=read.accidents, factors=dict(read.factors), cycle_time=read.cycle_time,
+                      safety_modes=read.safety_modes, hard_stops=read.hard_stops,
+                      phase_changes=list(read.phase_changes), verification=verification), report
+
+
+def _verify(bag: Path, checker: VerifyPlan) -> tuple[dict[str, Any], list[str]]:
+    """The verdicts on the bag just recorded, and their report (the properties that did not pass)."""
+    from cobot_safety.verify.run import lines, verify
+    from cobot_safety.verify.trace import BadBag
+
+    try:
+        result = verify(bag, checker)
+    except BadBag as exc:
+        return {"verdict": "BAD INPUT", "error": str(exc)}, [f"verification: error: {exc}"]
+    return result.to_json(), lines(result, title="verification", passes=False)

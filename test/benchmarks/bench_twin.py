@@ -29,15 +29,17 @@ import sys
 import tempfile
 from pathlib import Path
 
+from cobot_safety.run.summary import RunSummary
 
-def run(compose: bool, folder: Path) -> tuple[dict, dict[str, dict]]:
+
+def run(compose: bool, folder: Path) -> tuple[RunSummary, dict[str, dict]]:
     summaries = folder / "nodes"
     args = [sys.executable, "-m", "cobot_safety.run_graph", "--json", "--bag", str(folder / "bag"),
             "--keep-summaries", str(summaries)] + (["--compose"] if compose else [])
     done = subprocess.run(args, capture_output=True, text=True, timeout=600)
     if done.returncode != 0:
         raise SystemExit(f"run_graph failed ({done.returncode}):\n{done.stderr[-3000:]}")
-    summary = json.loads(done.stdout.splitlines()[-1])
+    summary = RunSummary.from_json(json.loads(done.stdout.splitlines()[-1]))
     nodes = {p.stem: json.loads(p.read_text()) for p in summaries.glob("*.json")}
     return summary, nodes
 
@@ -69,7 +71,7 @@ def main() -> int:
         for i in range(args.runs):
             for compose in (False, True):
                 summary, nodes = run(compose, Path(tmp) / f"{i}-{compose}")
-                rtf[compose].append(summary["real_time_factor"])
+                rtf[compose].append(summary.real_time_factor)
                 latency[compose] += latencies(nodes)
                 decision += [1e3 * s for s in nodes["safety_controller"]["decision_wall_s"]]
     print(f"default run (use case U, shipped controller), {args.runs} runs of each, alternating")

@@ -1,0 +1,103 @@
+"""What a run did, read back from its bag (rosbags, no ROS): factors, accidents, modes, the cycle.
+
+The summary comes from the recording, not from the nodes' memory, so a bag
+recorded on a real cell is summarised the same way.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.bags import custom_data, typestore
+from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
+from cobot_safety.interface.topics import Channel, Device, InterfaceMap
+
+ACTIVE = (FactorPhase.ACT, FactorPhase.MIT1, FactorPhase.MIT2)  # detected, being mitigated
+
+
+@dataclass
+class FactorOutcome:
+    activated: int = 0
+    mitigated: int = 0
+    resumed: int = 0
+
+    def to_json(self) -> dict[str, int]:
+        return {"activated": self.activated, "mitigated": self.mitigated, "resumed": self.resumed}
+
+
+@dataclass
+class BagSummary:
+    recorded: dict[str, int]
+    sim_seconds: float
+    factors: dict[str, FactorOutcome]
+    phase_changes: list[tuple[float, str, str]]  # (time, factor, phase)
+    accidents: list[dict[str, Any]]
+    safety_modes: dict[str, float]  # seconds in each mode
+    mode_changes: list[tuple[float, str]]
+    cycle_completed: bool
+    cycle_time: float | None
+    hard_stops: int
+    metadata: dict[str, str] = field(default_factory=dict)
+
+
+def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
+    from rosbags.rosbag2 import Reader
+
+    store = typestore()
+    risk_topic = topics[Device.RISK_STATE].absolute
+    accident_topic = topics[Device.ACCIDENTS].absolute
+    mode_topic = topics[Channel.MODE_STATUS].absolute
+    process_topic = topics[Device.PROCESS_STATUS].absolute
+    wanted = {risk_topic, accident_topic, mode_topic, process_topic, "/clock"}
+    recorded: Counter[str] = Counter()
+    last_phases: dict[str, int] = {}
+    factors: dict[str, FactorOutcome] = {}
+    changes: list[tuple[float, str, str]] = []
+    accidents: list[dict[str, Any]] = []
+    modes: list[tuple[float, str]] = []
+    cycle_time: float | None = None
+    end = 0.0
+    with Reader(path) as reader:
+        metadata = custom_data(path)
+        recorded.update({c.topic: 0 for c in reader.connections})
+        for connection, stamp, raw in reader.messages():
+            recorded[connection.topic] += 1
+            t = stamp * 1e-9
+            end = max(end, t)
+            if connection.topic not in wanted:
+                continue
+            msg = store.deserialize_cdr(raw, connection.msgtype)
+            if connection.topic == risk_topic:
+                for name, phase in zip(msg.factor_names, msg.phases, strict=True):
+                    outcome = factors.setdefault(name, FactorOutcome())
+                    before = last_phases.get(name, int(FactorPhase.INACT))
+                    if phase == before:
+                        continue
+                    last_phases[name] = int(phase)
+                    changes.append((round(t, 6), name, FactorPhase(phase).name))
+                    if phase in ACTIVE and before not in ACTIVE:
+                        outcome.activated += 1
+                    if phase == FactorPhase.MIT:
+                        outcome.mitigated += 1
+                    elif phase == FactorPhase.INACT and before in (FactorPhase.MIT, FactorPhase.RES):
+                        outcome.resumed += 1
+            elif connection.topic == accident_topic:
+                accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
+                                  "bodies": list(msg.bodies), "speed": round(float(msg.relative_speed), 3),
+                                  "description": msg.description})
+            elif connection.topic == mode_topic:
+                name = SafetyMode(msg.mode).name.lower()
+                if not modes or modes[-1][1] != name:
+                    modes.append((round(t, 6), name))
+            elif connection.topic == process_topic and msg.cycle_completed and cycle_time is None:
+                cycle_time = round(t, 3)
+    in_mode: Counter[str] = Counter()
+    for (t0, name), nxt in zip(modes, [*modes[1:], (end, "")], strict=True):
+        in_mode[name] += nxt[0] - t0
+    stops = sum(1 for _, name in modes if name == SafetyMode.STOPPED.name.lower())
+    return BagSummary(dict(sorted(recorded.items())), round(end, 6), factors, changes, accidents,
+                      {k: round(v, 3) for k, v in sorted(in_mode.items())}, modes, cycle_time is not None, cycle_time,
+                      stops, metadata)
