@@ -22,18 +22,17 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from cobot_safety import bags
-from cobot_safety.interface.topics import Device, load_interface
+from cobot_safety.config.location import ConfigNotFound, config_dir
+from cobot_safety.interface.topics import Device
 from cobot_safety.launch import DomainUnavailableError, LaunchOptions, lease_domain_id, run_launch
 from cobot_safety.launch.domain import environment_note
 from cobot_safety.launch.spec import NodeSpec
-from cobot_safety.model.cell import load_cell
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import ConfigNotFound, config_dir
+from cobot_safety.record import bags
 from cobot_safety.run.faults import Killer, SimTimeWatcher, parse_fault
 from cobot_safety.run.graph import SNOOPER, GraphOptions, Node, build
 from cobot_safety.run.summary import read_bag
-from cobot_twin.core.config import load_cell_config, load_twin_config
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scenario import load_scenario, scenario_path
 
 EXIT_FAILED = 1
@@ -73,11 +72,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def _options(args: argparse.Namespace) -> tuple[GraphOptions, dict[str, Any]]:
-    folder = config_dir()
-    cell = load_cell(folder / "workcell" / "risk-model.yaml")
-    topics = load_interface(folder / "interface.yaml", cell)
-    geometry, twin = load_cell_config(folder / "cell.yaml"), load_twin_config(folder / "twin.yaml")
-    scenario = load_scenario(scenario_path(args.scenario, folder / "scenarios"), geometry, set(cell.process.constants))
+    folder = TwinFolder.installed()
+    cell, topics, geometry, twin = folder.cell, folder.topics, folder.geometry, folder.twin
+    scenario = load_scenario(scenario_path(args.scenario, folder.scenarios), geometry, set(cell.process.constants))
     waits = [float(w) for w in args.waits.split(",")] if args.waits else None
     if waits is not None:
         scenario = scenario.with_waits(waits)
@@ -85,10 +82,9 @@ def _options(args: argparse.Namespace) -> tuple[GraphOptions, dict[str, Any]]:
     controller = args.controller
     controller_file = None
     if controller not in ("none", "always-stop"):
-        from cobot_safety.controller.node import DEFAULT_TABLE
         from cobot_safety.controller.table import PolicyTable
 
-        controller_file = Path(controller) if controller else folder.joinpath(*DEFAULT_TABLE)
+        controller_file = Path(controller) if controller else folder.default_controller
         table = PolicyTable.load(controller_file)
         constants = {k: float(v) for k, v in table.meta.get("constants", {}).items() if k in cell.process.parameters}
         controller = str(controller_file)

@@ -1,4 +1,5 @@
 # Timing and behaviour of the digital twin's nodes.  Simulated seconds throughout.
+# (The deployed nodes' settings, the same on a real cell, are in nodes.yaml.)
 format: cobot-twin
 version: 1
 
@@ -19,16 +20,6 @@ welder:
 
 light_barrier:
   heartbeat: 0.5           # published on change and at least this often
-
-range_classifier:
-  near: 2.0                # the original twin's nearDist
-  close: 0.5               # the original twin's closeDist
-  reference_scans: 3       # the first scans teach the background contour (nobody may be in the cell)
-  reference_tolerance: 0.15  # a return this close to the contour is background
-
-safety_controller:
-  sensor_timeout: 0.5      # a sensor silent this long counts as a detection (and a fault)
-  settle_time: 3.0         # the devices may take this long to report all effects of one process action
 
 operator:
   walk_speed: 1.2          # m/s

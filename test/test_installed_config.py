@@ -28,7 +28,7 @@ def test_a_wheel_installed_into_another_prefix_finds_its_config(tmp_path: Path) 
     assert install.returncode == 0, install.stderr
     site = next(prefix.glob("lib/python3*/site-packages"))
     # -S: no site hooks, so neither the venv's editable install nor the checkout is on the path.
-    probe = ("import sys; sys.path.insert(0, sys.argv[1]); import cobot_safety.paths as p; "
+    probe = ("import sys; sys.path.insert(0, sys.argv[1]); import cobot_safety.config.location as p; "
              "print(p.__file__); print(p.config_dir())")
     done = subprocess.run([sys.executable, "-S", "-c", probe, str(site)], cwd=tmp_path,
                           capture_output=True, text=True, timeout=60, env={"PATH": "/usr/bin:/bin"})

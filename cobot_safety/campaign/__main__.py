@@ -23,8 +23,8 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from cobot_safety.campaign.store import CampaignMismatch
+from cobot_safety.config.location import ConfigNotFound
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import ConfigNotFound
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2

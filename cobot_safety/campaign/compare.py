@@ -18,7 +18,7 @@ from pathlib import Path
 from statistics import mean
 from typing import Any
 
-from cobot_safety.paths import config_dir
+from cobot_safety.config.folder import ConfigFolder
 
 ORDER = ("default", "always-stop", "none")
 
@@ -46,7 +46,7 @@ def model_figures() -> dict[str, dict[str, float] | None]:
     from cobot_safety.synthesis.evaluate import Evaluator
     from cobot_safety.synthesis.generator import Configuration
 
-    cell = load_cell(config_dir() / "workcell" / "risk-model.yaml")
+    cell = load_cell(ConfigFolder.installed().risk_model)
     table = json.loads(default_table().read_text())
     config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
     shipped, none = Evaluator(cell, "mdp", table.get("constants", {})).evaluate([config, Configuration(False)])

@@ -156,14 +156,13 @@ def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
 
     from rosbags.rosbag2 import Reader
 
-    from cobot_safety.bags import typestore
     from cobot_safety.interface.topics import Device
-    from cobot_safety.paths import config_file
+    from cobot_safety.record.bags import typestore
     from cobot_safety.verify.run import setup
-    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.config.folder import TwinFolder
     from cobot_twin.core.human import JOINTS
 
-    tip = load_cell_config(config_file("cell.yaml")).weld_tip
+    tip = TwinFolder.installed().geometry.weld_tip
     topic = setup().topics[Device.HUMANS].absolute
     x, y = JOINTS.index("base_x"), JOINTS.index("base_y")
     store, out = typestore(), {}

@@ -13,16 +13,14 @@ from cobot_safety.campaign.runner import combo_key, run_all
 from cobot_safety.campaign.spec import Campaign, campaign_path, load_campaign
 from cobot_safety.campaign.store import Plan, forget, prepare, sha256, write_json
 from cobot_safety.campaign.vectors import TestVector, draw
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.model.cell import Cell, load_cell
-from cobot_safety.paths import config_dir
 
 BASELINES = ("none", "always-stop")
 
 
 def default_table() -> Path:
-    from cobot_safety.controller.node import DEFAULT_TABLE
-
-    return config_dir().joinpath(*DEFAULT_TABLE)
+    return ConfigFolder.installed().default_controller
 
 
 def resolve_controller(controller: str) -> tuple[str, Path, str | None]:
@@ -50,15 +48,13 @@ class Session:
     @classmethod
     def open(cls, use_case: str, tests: int, seed: int, out: Path, controller: str, compose: bool,
              snapshots: bool) -> Session:
-        folder = config_dir()
-        cell = load_cell(folder / "workcell" / "risk-model.yaml")
-        campaign = load_campaign(campaign_path(use_case, folder / "campaigns"), cell)
+        folder = ConfigFolder.installed()
+        cell = load_cell(folder.risk_model)
+        campaign = load_campaign(campaign_path(use_case, folder.campaigns), cell)
         run_controller, table, table_hash = resolve_controller(controller)
         vectors = tuple(draw(campaign, tests, seed))
-        from cobot_safety.verify.run import DEFAULT_PROPERTIES
-
         plan = Plan(campaign.name, campaign.file, sha256(campaign.file), tuple(str(f) for f in campaign.scenarios), campaign.wait_names,
-                    seed, run_controller, table_hash, sha256(folder.joinpath(*DEFAULT_PROPERTIES)), compose, snapshots,
+                    seed, run_controller, table_hash, sha256(folder.runtime_properties), compose, snapshots,
                     vectors)
         todo, done = prepare(out, plan)
         return cls(out, cell, campaign, plan, table, todo, done, all_combos(campaign, cell))

@@ -18,7 +18,6 @@ from pathlib import Path
 
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import Src, load_yaml, resolve, shipped_or_file
-from cobot_safety.paths import config_dir
 
 FORMAT = "cobot-campaign"
 PERSON_REGION = "hloc"  # the process model's operator location; each person of the twin is one
@@ -125,10 +124,10 @@ def _scenarios(doc: Src, items: list[Src]) -> tuple[tuple[Path, ...], tuple[floa
 
 def _waits(scenarios: tuple[Path, ...], cell: Cell) -> list[dict[str, float]]:
     """Each scenario's named waits, read against the cell's geometry (what run_graph will run it in)."""
-    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.config.folder import TwinFolder
     from cobot_twin.core.scenario import load_scenario
 
-    geometry = load_cell_config(config_dir() / "cell.yaml")
+    geometry = TwinFolder.installed().geometry
     return [load_scenario(s, geometry, set(cell.process.constants)).waits for s in scenarios]
 
 

@@ -22,6 +22,7 @@ from typing import Any
 
 from cobot_msgs.msg import OperatorNotification, RiskState
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.controller.adapter import ALWAYS_STOP, NONE, SafetyAdapter
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.interface.bindings import bind, check_table_encodings
@@ -32,12 +33,10 @@ from cobot_safety.interface.convert import (
     risk_state_fields,
 )
 from cobot_safety.interface.topics import Device
+from cobot_safety.node_common import add_common, fill
 from cobot_safety.sim.member import LockstepNode, StepInfo
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.spin import node_process
-from cobot_twin.nodes.common import Setup, add_common, fill
-
-DEFAULT_TABLE = ("controllers", "default.json")
 
 
 def message_class(type_name: str) -> Any:
@@ -46,11 +45,11 @@ def message_class(type_name: str) -> Any:
     return getattr(importlib.import_module(f"{package}.msg"), name)
 
 
-def load_policy(spec: str | None, setup: Setup) -> tuple[PolicyTable | str, str, str | None]:
+def load_policy(spec: str | None, setup: ConfigFolder) -> tuple[PolicyTable | str, str, str | None]:
     """(policy, description, sha256 of the table file)."""
     if spec in (NONE, ALWAYS_STOP):
         return spec, spec, None
-    path = Path(spec) if spec else setup.folder.joinpath(*DEFAULT_TABLE)
+    path = Path(spec) if spec else setup.default_controller
     table = PolicyTable.load(path)
     return table, str(path), hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -60,13 +59,14 @@ class SafetyControllerNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "safety_controller") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
+        self.setup = setup = ConfigFolder.shared(args.config)
         self.cell = setup.cell
         self.bindings = bind(self.cell)
         policy, self.description, self.sha256 = load_policy(args.controller, setup)
         if isinstance(policy, PolicyTable):
             check_table_encodings(self.bindings, policy.encodings, self.description)
-        self.adapter = SafetyAdapter(self.cell, policy, setup.twin.sensor_timeout, setup.twin.settle_time)
+        self.adapter = SafetyAdapter(self.cell, policy, setup.nodes.safety_controller.sensor_timeout,
+                                     setup.nodes.safety_controller.settle_time)
         monitored = self.cell.risk.interface.monitored
         self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
         for var in monitored:

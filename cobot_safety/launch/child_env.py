@@ -39,12 +39,12 @@ def ros_isolation(domain_id: int, base: Mapping[str, str]) -> dict[str, str]:
     needed nor polite for a simulation), and give its DDS participant the
     short lease of config/dds/fastdds.xml, so a killed node leaves the graph
     in 2 s rather than 20 (unless the user has a profile of their own)."""
-    from cobot_safety.paths import config_file
+    from cobot_safety.config.folder import ConfigFolder
 
     return {
         "ROS_DOMAIN_ID": str(domain_id),
         DISCOVERY_RANGE: base.get(DISCOVERY_RANGE, "LOCALHOST"),
-        DDS_PROFILES: base.get(DDS_PROFILES, str(config_file("dds", "fastdds.xml"))),
+        DDS_PROFILES: base.get(DDS_PROFILES, str(ConfigFolder.installed().dds_profile)),
     }
 
 

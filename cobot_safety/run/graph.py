@@ -10,8 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cobot_safety.node_common import SAFETY_CONTROLLER
+
 CLOCK = "clock"
-SAFETY_CONTROLLER = "safety_controller"
 SNOOPER = "snooper"
 
 # name -> module; the operators come from the scenario (one node per person).
@@ -20,10 +21,10 @@ NODES: dict[str, str] = {
     "welder": "cobot_twin.nodes.welder_node",
     "laser_scanner": "cobot_twin.nodes.laser_scanner",
     "light_barrier": "cobot_twin.nodes.light_barrier",
-    "range_classifier": "cobot_safety.perception_node",
+    "range_classifier": "cobot_safety.perception.node",
     SAFETY_CONTROLLER: "cobot_safety.controller.node",
     "process_controller": "cobot_twin.nodes.process_node",
-    SNOOPER: "cobot_safety.snooper",
+    SNOOPER: "cobot_safety.record.snooper",
 }
 OPERATOR_MODULE = "cobot_twin.nodes.operator_node"
 CLOCK_MODULE = "cobot_safety.sim.clock_node"

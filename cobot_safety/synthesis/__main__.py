@@ -14,9 +14,10 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 
+from cobot_safety.config.folder import ConfigFolder
+from cobot_safety.config.location import ConfigNotFound
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import ConfigNotFound, config_file
 from cobot_safety.synthesis import scale_cli
 from cobot_safety.synthesis.design_space import (
     UsageError,
@@ -30,7 +31,6 @@ from cobot_safety.synthesis.generator import Configuration
 from cobot_safety.synthesis.policy import PolicyConflict
 from cobot_safety.synthesis.storm import StormError
 
-DEFAULT_MODEL = ("workcell", "risk-model.yaml")
 TURN_BASED, CONCURRENT = "turn-based", "multi-event-concurrent"  # the controller designs export-prism writes
 
 
@@ -39,7 +39,7 @@ def _progress(message: str) -> None:
 
 
 def _cell(args: argparse.Namespace) -> Cell:
-    path = Path(args.model) if args.model else config_file(*DEFAULT_MODEL)
+    path = Path(args.model) if args.model else ConfigFolder.installed().risk_model
     if not path.exists():
         raise UsageError(f"--model: expected a risk model file, found no file at {path}")
     cell = load_cell(path)

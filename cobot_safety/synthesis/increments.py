@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, load_concurrent_risk
-from cobot_safety.paths import config_file
 from cobot_safety.synthesis.concurrent.generator import generate as generate_model
 
 NUMBERS = (1, 2, 3, 4, 5, 6, 7)
@@ -34,7 +34,7 @@ def path(number: int) -> Path:
     """The risk model file of increment ``number``."""
     if number not in NUMBERS:
         raise ValueError(f"expected an increment number among {', '.join(map(str, NUMBERS))}, found {number!r}")
-    return config_file("workcell", "increments", f"{number:02d}", "risk-model.yaml")
+    return ConfigFolder.installed().increment_model(number)
 
 
 def load(number: int) -> ConcurrentRiskModel:

@@ -148,13 +148,13 @@ def generate(risk_model: Path, workers: int, out: Path, controller: Path | None 
     policy table (default: the shipped controller) as ``out/model.pm``."""
     import json
 
+    from cobot_safety.config.folder import ConfigFolder
     from cobot_safety.model.cell import load_cell
-    from cobot_safety.paths import config_dir
     from cobot_safety.synthesis.design_space import parse_controller
     from cobot_safety.synthesis.generator import Generator
 
     cell = load_cell(member(risk_model, workers, out))
-    table = json.loads((controller or config_dir() / "controllers" / "default.json").read_text())
+    table = json.loads((controller or ConfigFolder.installed().default_controller).read_text())
     config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
     path = out / "model.pm"
     path.write_text(Generator(cell).generate("mdp", {}, configuration=config).text)

@@ -8,17 +8,15 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, InterfaceMap, load_interface
 from cobot_safety.model.cell import Cell, load_cell
-from cobot_safety.paths import config_dir
-from cobot_safety.run.graph import SAFETY_CONTROLLER
+from cobot_safety.node_common import SAFETY_CONTROLLER
 from cobot_safety.verify.check import Verdict, check
 from cobot_safety.verify.properties import PropertyFile, load_properties
 from cobot_safety.verify.signals import HLOC, Signals, atoms, constants, definitions, event_names
 from cobot_safety.verify.trace import BadBag, Trace, read_trace, trace_variables
-
-DEFAULT_PROPERTIES = ("properties", "runtime.yaml")
 
 
 @dataclass(frozen=True)
@@ -32,7 +30,7 @@ class Setup:
 
 @lru_cache(maxsize=1)
 def _cell() -> Cell:
-    return load_cell(config_dir() / "workcell" / "risk-model.yaml")
+    return load_cell(ConfigFolder.installed().risk_model)
 
 
 def make_setup(props: Path | None, topics: InterfaceMap, controller: str = SAFETY_CONTROLLER) -> Setup:
@@ -41,14 +39,14 @@ def make_setup(props: Path | None, topics: InterfaceMap, controller: str = SAFET
     bindings = bind(cell)
     known = set(definitions(cell, {})) | event_names(cell)
     names = trace_variables(cell, bindings) | set(constants(cell))
-    properties = load_properties(props or config_dir().joinpath(*DEFAULT_PROPERTIES), known, names)
+    properties = load_properties(props or ConfigFolder.installed().runtime_properties, known, names)
     return Setup(cell, topics, bindings, properties, controller)
 
 
 @lru_cache(maxsize=8)
 def setup(props: str | None = None, interface: str | None = None, controller: str = SAFETY_CONTROLLER) -> Setup:
     """As make_setup, with the topic map read from an interface file (default config/interface.yaml)."""
-    topics = load_interface(Path(interface) if interface else config_dir() / "interface.yaml", _cell())
+    topics = load_interface(Path(interface) if interface else ConfigFolder.installed().interface_file, _cell())
     return make_setup(Path(props) if props else None, topics, controller)
 
 

@@ -86,8 +86,8 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
     """Read ``bag``; raises BadBag with the file and what was expected."""
     from rosbags.rosbag2 import Reader
 
-    from cobot_safety.bags import typestore
     from cobot_safety.interface.convert import model_initial
+    from cobot_safety.record.bags import typestore
 
     if not Path(bag).is_dir():
         raise BadBag(f"{bag}: expected a rosbag2 folder, found " + ("a file" if Path(bag).exists() else "nothing there"))

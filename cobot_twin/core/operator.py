@@ -23,7 +23,8 @@ from cobot_safety.encodings import (
     WorkpieceAction,
     WorkpiecePlace,
 )
-from cobot_twin.core.config import CellConfig, TwinConfig
+from cobot_twin.core.config.cell import CellConfig
+from cobot_twin.core.config.timing import TwinConfig
 from cobot_twin.core.human import Pose, reach
 from cobot_twin.core.scenario import OperatorScript, Scenario, Step
 

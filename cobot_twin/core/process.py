@@ -17,14 +17,14 @@ from pathlib import Path
 
 import numpy as np
 
+from cobot_safety.config.fields import positive
 from cobot_safety.encodings import Activity, Region, WorkpieceAction, WorkpiecePlace
 from cobot_safety.interface.topics import Channel
 from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
 from cobot_safety.model.expr import evaluate
 from cobot_safety.model.process import Command
 from cobot_safety.model.source import load_yaml
-from cobot_safety.paths import config_file
-from cobot_twin.core.config import CellConfig, positive
+from cobot_twin.core.config.cell import CellConfig
 
 PARTS = "wps"  # the process model's workpiece-support variable, and its values
 PART_VALUES = ("empty", "left", "right", "both")
@@ -49,8 +49,7 @@ class Skills:
     switch_on_after: float = 0.0  # seconds after power-up: the sensors come up first
 
 
-def load_skills(cell: Cell, geometry: CellConfig, path: Path | None = None) -> Skills:
-    path = path or config_file("skills.yaml")
+def load_skills(cell: Cell, geometry: CellConfig, path: Path) -> Skills:
     doc = load_yaml(path)
     doc.only("format", "version", "actions", "idle_action", "assume", "resend_after", "switch_on")
     if doc["format"].value != "cobot-skills":

@@ -36,8 +36,11 @@ from cobot_safety.encodings import (
     WorkpieceAction,
     WorkpiecePlace,
 )
-from cobot_twin.core.config import CellConfig, SafetyModes, TwinConfig
+from cobot_twin.core.config.cell import CellConfig
+from cobot_twin.core.config.safety_modes import SafetyModes
+from cobot_twin.core.config.timing import TwinConfig
 from cobot_twin.core.human import JOINTS as HUMAN_JOINTS
+from cobot_twin.core.robot_limits import contact_force, speed_limit
 from cobot_twin.core.scene import Scene
 
 MOVING = (Activity.EXCH_WRKP, Activity.WELDING)
@@ -186,7 +189,7 @@ class RobotTwin:
         limits = self.modes.modes[s.mode]
         if not (limits.autonomous and limits.powered) or s.activity not in MOVING or s.time < s.moving_after:
             return 0.0
-        return self.modes.speed_limit(s.mode, s.separation)
+        return speed_limit(self.modes, s.mode, s.separation)
 
     def _move(self, s: RobotState, dt: float, before: dict, now: dict, out: RobotOutputs) -> RobotState:
         if dt <= 0:
@@ -224,7 +227,7 @@ class RobotTwin:
                 limit = self.modes.modes[s.mode].contact_speed
                 kind = AccidentKind.RC if speed > limit + 1e-6 else AccidentKind.RT
                 out.accidents.append(Accident(kind, human, worst.robot_link, worst.human_link, speed,
-                                              self.modes.contact_force(speed), s.mode))
+                                              contact_force(self.modes, speed), s.mode))
             s = self._grip(replace(s, q=tuple(q)), out)
         activity, pending = s.activity, s.pending_activity
         if traj is not None and traj.done:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model.source import Src, load_yaml, shipped_or_file
-from cobot_twin.core.config import CellConfig
+from cobot_twin.core.config.cell import CellConfig
 
 CONDITIONS = ("robot_at_table", "robot_away_from_table", "welder_sparks", "part_at_right")
 CHANNELS = ("cell", "workbench")

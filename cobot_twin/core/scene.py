@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from cobot_twin.core.config import CellConfig
+from cobot_twin.core.config.cell import CellConfig
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cobot_twin.core.config import CellConfig
+from cobot_twin.core.config.cell import CellConfig
 from cobot_twin.core.scene import Scene
 
 

@@ -15,7 +15,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from cobot_safety.encodings import Activity, Region, WorkpieceAction, WorkpiecePlace
-from cobot_twin.core.config import CellConfig, TwinConfig
+from cobot_twin.core.config.cell import CellConfig
+from cobot_twin.core.config.timing import TwinConfig
 from cobot_twin.core.human import JOINTS as HUMAN_JOINTS
 from cobot_twin.core.scene import Scene
 

@@ -18,17 +18,18 @@ from std_msgs.msg import Bool
 from cobot_safety.encodings import NotificationChannel, NotificationSignal, Region, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.model.expr import evaluate
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.node_common import add_common, fill
+from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.spin import node_process
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.human import JOINTS
 from cobot_twin.core.operator import OperatorInputs, OperatorTwin
 from cobot_twin.core.scenario import load_scenario, scenario_path
-from cobot_twin.nodes.common import Setup, add_common, by_sender, fill
 
 
-def model_probabilities(setup: Setup, constants: dict[str, float]) -> dict[str, float]:
+def model_probabilities(setup: TwinFolder, constants: dict[str, float]) -> dict[str, float]:
     """Every constant of the process model, evaluated with the given design parameters."""
     process = setup.cell.process
     env: dict[str, Any] = {n: p.value for n, p in process.parameters.items()}
@@ -53,8 +54,8 @@ class OperatorNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "operator") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
-        scenario = load_scenario(scenario_path(args.scenario, setup.folder / "scenarios"), setup.geometry,
+        self.setup = setup = TwinFolder.shared(args.config)
+        scenario = load_scenario(scenario_path(args.scenario, setup.scenarios), setup.geometry,
                                  set(setup.cell.process.constants))
         if args.waits:
             scenario = scenario.with_waits([float(w) for w in args.waits.split(",")])
@@ -74,7 +75,7 @@ class OperatorNode(LockstepNode):
         self.reset = self.publisher(OperatorNotification, t(Device.RESET))
         self.t_robot = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
         self.t_sparks = self.subscription(Bool, t(Device.SPARKS))
-        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender)
+        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
         self.t_cell = self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS))
         self.t_bench = self.subscription(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS))
         self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))

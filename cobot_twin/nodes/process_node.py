@@ -21,12 +21,13 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from cobot_safety.encodings import Activity, Region
 from cobot_safety.interface.convert import model_initial
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.node_common import add_common, fill
+from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.spin import node_process
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.process import ProcessController, ProcessInputs, load_skills
-from cobot_twin.nodes.common import Setup, add_common, by_sender, fill
 
 STANDSTILL = 1e-3  # rad/s
 
@@ -36,9 +37,9 @@ class ProcessControllerNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "process_controller") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
+        self.setup = setup = TwinFolder.shared(args.config)
         self.core = ProcessController(setup.cell, setup.geometry, load_skills(setup.cell, setup.geometry,
-                                                                              setup.folder / "skills.yaml"),
+                                                                              setup.skills_file),
                                       setup.twin.joint_speed)
         self.state = self.core.initial(model_initial(setup.cell))
         self.rng = node_rng(args.seed, self.get_name())
@@ -51,7 +52,7 @@ class ProcessControllerNode(LockstepNode):
         self.t_welder = self.subscription(ActivityStatus, t(Channel.WELDER_STATUS))
         self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))
         self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
-        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender)
+        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
         self.t_joints = self.subscription(JointState, t(Device.JOINT_STATES))
         self.joint_names = list(setup.geometry.robot.joints)
         self.first = True

@@ -28,13 +28,14 @@ from trajectory_msgs.msg import JointTrajectory
 
 from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg
+from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
+from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.spin import node_process
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.robot import RobotInputs, RobotOutputs, RobotTwin
 from cobot_twin.core.scene import Scene
-from cobot_twin.nodes.common import SAFETY_CONTROLLER, Setup, add_common, by_sender, fill
 
 NOTIFY = {Channel.CELL_NOTIFICATION_REQUEST: NotificationChannel.CELL,
           Channel.WORKBENCH_NOTIFICATION_REQUEST: NotificationChannel.WORKBENCH}
@@ -45,7 +46,7 @@ class RobotNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "robot") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
+        self.setup = setup = TwinFolder.shared(args.config)
         self.safety_requester = args.safety_requester
         self.scene = Scene(setup.geometry)
         self.core = RobotTwin(setup.geometry, setup.twin, setup.modes, self.scene)
@@ -66,15 +67,15 @@ class RobotNode(LockstepNode):
         }
         self.topic_of = {
             "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY)),
-            "activity": self.subscription(RobotModeRequest, t(Channel.ROBOT_REQUEST), sort_key=by_sender),
-            "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=by_sender),
+            "activity": self.subscription(RobotModeRequest, t(Channel.ROBOT_REQUEST), sort_key=sender_key),
+            "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=sender_key),
             Channel.CELL_NOTIFICATION_REQUEST: self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_REQUEST)),
             Channel.WORKBENCH_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
                                                                        t(Channel.WORKBENCH_NOTIFICATION_REQUEST)),
             "distance": self.subscription(DistanceMeasurement, t(Channel.DISTANCE)),
             "risk": self.subscription(RiskState, t(Device.RISK_STATE)),
-            "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=by_sender),
-            "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender),
+            "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key),
+            "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key),
         }
         self.first = True
 

@@ -15,14 +15,15 @@ from cobot_msgs.msg import LightGateTrigger
 from sensor_msgs.msg import JointState, LaserScan
 
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.node_common import add_common, fill
+from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.spin import node_process
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.human import JOINTS as HUMAN_JOINTS
 from cobot_twin.core.scene import Scene
 from cobot_twin.core.sensors import LaserScanner, LightBarrier
-from cobot_twin.nodes.common import Setup, add_common, by_sender, fill
 
 
 class _SensorNode(LockstepNode):
@@ -30,12 +31,12 @@ class _SensorNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str) -> None:
         super().__init__(name)
-        self.setup = Setup.of(args)
+        self.setup = TwinFolder.shared(args.config)
         self.scene = Scene(self.setup.geometry)
         self.silence_at = args.silence_at
         self.rng = node_rng(args.seed, self.get_name())
         self.t_joints = self.subscription(JointState, self.setup.topic(Device.JOINT_STATES))
-        self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=by_sender)
+        self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=sender_key)
 
     def _pose_scene(self, inbox: Any) -> None:
         joints = inbox.latest(self.t_joints)

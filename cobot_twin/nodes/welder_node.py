@@ -18,13 +18,14 @@ from std_msgs.msg import Bool
 
 from cobot_safety.encodings import AccidentKind, Activity, Region, WorkpieceAction, WorkpiecePlace
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
+from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.spin import node_process
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scene import Scene
 from cobot_twin.core.welder import WelderInputs, WelderState, WelderTwin
-from cobot_twin.nodes.common import SAFETY_CONTROLLER, Setup, add_common, by_sender, fill
 
 
 class WelderNode(LockstepNode):
@@ -32,7 +33,7 @@ class WelderNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "welder") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
+        self.setup = setup = TwinFolder.shared(args.config)
         self.safety_requester = args.safety_requester
         self.core = WelderTwin(setup.geometry, setup.twin, Scene(setup.geometry, robot=False))
         # the process model's initial activity of the welder (off: the cycle's start switches it on)
@@ -44,11 +45,11 @@ class WelderNode(LockstepNode):
         self.sparks = self.publisher(Bool, t(Device.SPARKS))
         self.parts = self.publisher(WorkpieceEvent, t(Device.WORKPIECES))
         self.accidents = self.publisher(AccidentEvent, t(Device.ACCIDENTS))
-        self.t_request = self.subscription(WelderModeRequest, t(Channel.WELDER_REQUEST), sort_key=by_sender)
+        self.t_request = self.subscription(WelderModeRequest, t(Channel.WELDER_REQUEST), sort_key=sender_key)
         self.t_risk = self.subscription(RiskState, t(Device.RISK_STATE))
         self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
-        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=by_sender)
-        self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=by_sender)
+        self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
+        self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key)
         self.first = True
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:

@@ -67,7 +67,7 @@ def main() -> None:
     if args.child:
         child(*args.child)
         return
-    from cobot_safety.paths import config_dir
+    from cobot_safety.config.location import config_dir
     from cobot_safety.synthesis import stress
 
     with tempfile.TemporaryDirectory(prefix="bench-stress-") as tmp:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from cobot_safety.campaign.spec import Campaign, load_campaign
+from cobot_safety.config.location import config_dir
 from cobot_safety.model.cell import Cell, load_cell
-from cobot_safety.paths import config_dir
 
 
 @pytest.fixture(scope="session")

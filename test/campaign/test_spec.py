@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from cobot_safety.campaign.spec import campaign_path, load_campaign
+from cobot_safety.config.location import config_dir
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import config_dir
 
 WAITS = {"enter_workbench": 1.0, "at_workbench": 3.0, "enter_cell": 1.5, "at_welder": 4.0}
 

@@ -10,7 +10,7 @@ import pytest
 
 from cobot_safety.campaign.coverage import names, shown
 from cobot_safety.campaign.runner import trace_of
-from cobot_safety.paths import config_dir
+from cobot_safety.config.location import config_dir
 
 # variant -> (the combination, its values by name) that only this variant shows in the twin
 PURPOSE = {

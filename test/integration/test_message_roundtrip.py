@@ -10,11 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from cobot_safety.msgconv import leaf_paths, to_plain
-
 HELPERS = Path(__file__).resolve().parent / "helpers"
 sys.path.insert(0, str(HELPERS))
 from message_samples import samples  # noqa: E402
+from msgconv import leaf_paths, to_plain  # noqa: E402
 
 MATCH_TIMEOUT_S = 60.0  # generous: a bound against hanging, not a timing claim
 MSG_DIR = Path(__file__).resolve().parents[2] / "msg_defs" / "msg"

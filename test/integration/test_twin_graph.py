@@ -84,7 +84,7 @@ def test_standard_readers_read_the_bag(default_run) -> None:
 def test_the_bag_names_seed_scenario_and_controller(default_run) -> None:
     import hashlib
 
-    from cobot_safety import bags
+    from cobot_safety.record import bags
 
     bag, s, _ = default_run
     meta = bags.custom_data(bag)
@@ -196,7 +196,7 @@ def test_a_bad_scenario_names_file_line_and_field(tmp_path, ros_child_env) -> No
 
 def robot_moving_near_people(bag: Path, after: float, margin: float = 0.15) -> list[float]:
     """Sim times after ``after`` at which the robot moved while a person was within ``margin`` of it."""
-    from cobot_twin.core.config import load_cell_config
+    from cobot_twin.core.config.cell import load_cell_config
     from cobot_twin.core.scene import Scene
 
     cell = load_cell_config(Path(__file__).resolve().parents[2] / "config" / "cell.yaml")

@@ -23,7 +23,7 @@ def messages(bag: Path, *topics: str) -> list[tuple[str, float, Any]]:
     """(topic, sim time, message) of the given topics (all when none), in the bag's order."""
     from rosbags.rosbag2 import Reader
 
-    from cobot_safety.bags import typestore
+    from cobot_safety.record.bags import typestore
 
     store = typestore()
     out = []
@@ -39,7 +39,7 @@ def canonical_stream(bag: Path) -> list[tuple[str, int, bytes]]:
     alignment padding undefined, so raw bytes may differ where the content does not."""
     from rosbags.rosbag2 import Reader
 
-    from cobot_safety.bags import typestore
+    from cobot_safety.record.bags import typestore
 
     store = typestore()
     with Reader(bag) as reader:

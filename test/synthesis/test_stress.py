@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
+from cobot_safety.config.location import config_dir
 from cobot_safety.model import expr
 from cobot_safety.model.cell import load_cell
-from cobot_safety.paths import config_dir
 from cobot_safety.synthesis import storm_mdp, stress
 
 CASE_STUDY = config_dir() / "workcell" / "risk-model.yaml"

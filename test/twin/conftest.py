@@ -7,7 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cobot_twin.core.config import load_cell_config, load_safety_modes, load_twin_config
+from cobot_safety.config.nodes import load_node_settings
+from cobot_twin.core.config.cell import load_cell_config
+from cobot_twin.core.config.safety_modes import load_safety_modes
+from cobot_twin.core.config.timing import load_twin_config
 from cobot_twin.core.scene import Scene
 
 CONFIG = Path(__file__).resolve().parents[2] / "config"
@@ -21,6 +24,12 @@ def cell_config():
 @pytest.fixture(scope="session")
 def twin_config():
     return load_twin_config(CONFIG / "twin.yaml")
+
+
+@pytest.fixture(scope="session")
+def range_settings():
+    """The range classifier's settings: a deployed node's, so from nodes.yaml, not twin.yaml."""
+    return load_node_settings(CONFIG / "nodes.yaml").range_classifier
 
 
 @pytest.fixture(scope="session")

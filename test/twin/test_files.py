@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 
 from cobot_safety.model.source import ModelError
-from cobot_twin.core.config import load_cell_config, load_safety_modes, load_twin_config
+from cobot_twin.core.config.cell import load_cell_config
+from cobot_twin.core.config.safety_modes import load_safety_modes
+from cobot_twin.core.config.timing import load_twin_config
 from cobot_twin.core.scenario import load_scenario
 
 from .conftest import CONFIG
@@ -54,7 +56,7 @@ def test_a_bad_scenario_is_refused_with_its_location(tmp_path, cell_config, old,
     ("cell.yaml", "sharedTbl: {min", "sharedTable: {min", r"robot.regions.sharedTable: expected a location of the process model"),
     ("cell.yaml", "start_pose: home", "start_pose: homes", r"robot.start_pose: expected one of the poses"),
     ("cell.yaml", "atWeldSpot: {min: [0.75,", "atWeldSpot: {min: [1.75,", r"robot.regions.atWeldSpot: expected min < max"),
-    ("twin.yaml", "  close: 0.5 ", "  close: 2.5 ", r"range_classifier.close: expected a close distance below the near distance"),
+    ("twin.yaml", "  substeps: 5 ", "  substeps: 0 ", r"robot.substeps: expected an integer >= 1"),
     ("safety-modes.yaml", "  pflim:   {speed_limit: 0.3,", "  pflim:   {speed_limit: 1.3,", r"modes.pflim.speed_limit: expected a speed scaling in \[0, 1\]"),
     ("safety-modes.yaml", "  hguid:   {speed_limit: 0.0, contact_speed: 0.25, autonomous: false, powered: true, reset: false}\n", "",
      r"modes: expected limits for every safety mode, found none for hguid"),

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from cobot_safety.encodings import DistanceClass
-from cobot_safety.perception import RangeClassifier
+from cobot_safety.perception.core import RangeClassifier
 from cobot_twin.core.human import JOINTS, Pose, reach
 from cobot_twin.core.sensors import LaserScanner, LightBarrier
 
@@ -23,13 +23,13 @@ def stand(scene, cell, place, target=None):
 
 @pytest.mark.parametrize(("place", "expected"), [("bench_left", DistanceClass.FAR), ("gate", DistanceClass.NEAR),
                                                  ("cell_inside", DistanceClass.NEAR), ("weld_spot", DistanceClass.CLOSE)])
-def test_the_scanner_classifies_the_operator_where_the_model_expects(scene, cell_config, twin_config, rng, place,
+def test_the_scanner_classifies_the_operator_where_the_model_expects(scene, cell_config, range_settings, rng, place,
                                                                      expected) -> None:
     scanner = LaserScanner(cell_config, scene)
-    classifier = RangeClassifier(twin_config.near, twin_config.close, twin_config.reference_scans,
-                                 twin_config.reference_tolerance)
+    classifier = RangeClassifier(range_settings.near, range_settings.close, range_settings.reference_scans,
+                                 range_settings.reference_tolerance)
     stand(scene, cell_config, "second_start")  # outside, behind the fence: the background is taught without them
-    for _ in range(twin_config.reference_scans):
+    for _ in range(range_settings.reference_scans):
         scan = scanner.scan(0.1, rng)
         assert classifier.classify(scan.ranges, scan.angle_min, scan.angle_increment) is None
     stand(scene, cell_config, place)

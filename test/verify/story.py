@@ -19,13 +19,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.bags import typestore
+from cobot_safety.config.location import config_dir
 from cobot_safety.encodings import AccidentKind, FactorPhase, Region
 from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, load_interface
 from cobot_safety.model.cell import load_cell
-from cobot_safety.paths import config_dir
-from cobot_safety.run.graph import SAFETY_CONTROLLER
+from cobot_safety.node_common import SAFETY_CONTROLLER
+from cobot_safety.record.bags import typestore
 
 SENSOR_PERIOD = 0.1
 

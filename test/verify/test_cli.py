@@ -142,10 +142,10 @@ def test_jobs_must_be_positive(story_bag, capsys) -> None:
 
 
 def test_a_bag_of_another_cell_is_read_with_its_interface_file(tmp_path, capsys) -> None:
-    from cobot_safety.paths import config_file
+    from cobot_safety.config.folder import ConfigFolder
 
     interface = tmp_path / "interface.yaml"
-    interface.write_text(config_file("interface.yaml").read_text().replace("{topic: robot/status,", "{topic: ur/status,"))
+    interface.write_text(ConfigFolder.installed().interface_file.read_text().replace("{topic: robot/status,", "{topic: ur/status,"))
     bag = write(tmp_path / "bag", Story(), interface=interface)
     code, _, err = run(capsys, bag)
     assert code == 2 and "lacks ract (the bag has no topic /robot/status)" in err

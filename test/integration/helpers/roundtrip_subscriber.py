@@ -10,9 +10,8 @@ import time
 
 import rclpy
 from message_samples import samples, topic
+from msgconv import to_plain
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-
-from cobot_safety.msgconv import to_plain
 
 QOS = QoSProfile(
     depth=5, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL

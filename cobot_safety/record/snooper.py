@@ -22,7 +22,7 @@ from typing import Any
 
 from rosgraph_msgs.msg import Clock
 
-from cobot_safety.bags import typestore
+from cobot_safety.record.bags import typestore
 from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg, sender_key
 from cobot_safety.sim.protocol import CLOCK_TOPIC, EVERYTHING, Phase
 from cobot_safety.sim.spin import node_process
@@ -64,7 +64,7 @@ class SnooperNode(LockstepNode):
         self.last_scan = 0.0
         self.snapshots = None
         if args.snapshots is not None:
-            from cobot_safety.snapshots import Snapshots
+            from cobot_safety.record.snapshots import Snapshots
 
             self.snapshots = Snapshots(args.snapshots, args.config)
 

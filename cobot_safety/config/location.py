@@ -4,7 +4,8 @@ setup.py installs config/ there, as ament_python packages install their share
 files; the Makefile links the checkout's config/ there for the editable
 install.  Nothing looks at the checkout's layout, so ``pip install .`` into any
 prefix works.  ``COBOT_SAFETY_CONFIG`` points at another folder (a cell of your
-own); ``AMENT_PREFIX_PATH`` prefixes are searched too.
+own); ``AMENT_PREFIX_PATH`` prefixes are searched too.  What is in the folder
+is cobot_safety.config.folder's business.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ class ConfigNotFound(FileNotFoundError):
 
 def _candidates() -> list[Path]:
     places: list[Path] = []
-    package = Path(__file__).resolve().parent
+    package = Path(__file__).resolve().parents[1]  # <...>/cobot_safety
     if package.parent.name in ("site-packages", "dist-packages"):
         places.append(package.parents[3] / SHARE)  # <prefix>/lib/pythonX.Y/site-packages/cobot_safety
     places.append(Path(sys.prefix) / SHARE)
@@ -50,8 +51,3 @@ def config_dir() -> Path:
         "expected the cobot_safety configuration installed in one of "
         + ", ".join(str(p) for p in dict.fromkeys(tried))
         + f", found none (reinstall the package, or set {ENV_VARIABLE})")
-
-
-def config_file(*parts: str) -> Path:
-    """A file of the configuration, e.g. config_file('workcell', 'risk-model.yaml')."""
-    return config_dir().joinpath(*parts)

@@ -29,15 +29,14 @@ WIDTH, HEIGHT = 480, 360
 
 class Snapshots:
     def __init__(self, folder: Path, config: Path | None) -> None:
-        from cobot_safety.bags import typestore
-        from cobot_safety.paths import config_dir
-        from cobot_twin.core.config import load_cell_config
+        from cobot_safety.record.bags import typestore
+        from cobot_twin.core.config.folder import TwinFolder
         from cobot_twin.core.scene import Scene
 
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
         self.store = typestore()
-        self.cell = load_cell_config((config or config_dir()) / "cell.yaml")
+        self.cell = TwinFolder.shared(config).geometry
         self.scene = Scene(self.cell)
         self.written: list[str] = []
         self.state: dict[str, Any] = {"phases": None, "mode": 0, "robot": "?", "welder": "?", "barrier": False,

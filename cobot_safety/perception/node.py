@@ -12,12 +12,13 @@ from typing import Any
 from cobot_msgs.msg import DistanceMeasurement
 from sensor_msgs.msg import LaserScan
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.perception import RangeClassifier
+from cobot_safety.node_common import add_common, fill
+from cobot_safety.perception.core import RangeClassifier
 from cobot_safety.sim.member import LockstepNode, StepInfo
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.spin import node_process
-from cobot_twin.nodes.common import Setup, add_common, fill
 
 
 class RangeClassifierNode(LockstepNode):
@@ -25,9 +26,9 @@ class RangeClassifierNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "range_classifier") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
-        twin = setup.twin
-        self.core = RangeClassifier(twin.near, twin.close, twin.reference_scans, twin.reference_tolerance)
+        self.setup = setup = ConfigFolder.shared(args.config)
+        rc = setup.nodes.range_classifier
+        self.core = RangeClassifier(rc.near, rc.close, rc.reference_scans, rc.reference_tolerance)
         self.out = self.publisher(DistanceMeasurement, setup.topic(Channel.DISTANCE))
         self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN))
         self.sensor_id = args.sensor_id

@@ -1,8 +1,9 @@
 """Turn a ROS 2 message (rclpy's generated classes) into plain Python data.
 
 rosidl_runtime_py, which has message_to_ordereddict, is not on PyPI; this is
-the small part of it the project needs: JSON-ready dicts for comparing, logging
-and writing summaries. Field order follows the message definition.
+the small part of it the message tests need: JSON-ready dicts for comparing what
+one process sent with what another received. Field order follows the message
+definition.
 """
 
 from __future__ import annotations

@@ -1,0 +1,102 @@
+"""The configuration folder as one typed object: which file holds what, spelled in one place,
+and what the deployed nodes load from it (the model, the topics, their settings).
+
+Everything that reads the configuration asks a ConfigFolder for its files instead of
+joining names itself, so a new layout is a change here only.  The twin extends it with its
+own files (cobot_twin.config.folder.TwinFolder).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+from pathlib import Path
+from typing import Self
+
+from cobot_safety.config.location import config_dir
+from cobot_safety.config.nodes import NodeSettings, load_node_settings
+from cobot_safety.interface.topics import InterfaceMap, load_interface
+from cobot_safety.model.cell import Cell, load_cell
+
+RISK_MODEL = "risk-model.yaml"  # the file name of every cell's model (the case study's and each increment's)
+
+
+@dataclass(frozen=True)
+class ConfigFolder:
+    """One configuration folder; its files are loaded on first use and then kept."""
+
+    root: Path
+
+    @classmethod
+    def installed(cls) -> Self:
+        """The installed folder (or COBOT_SAFETY_CONFIG's), read afresh (ConfigNotFound if there is none)."""
+        return cls(config_dir())
+
+    @classmethod
+    def shared(cls, root: Path | None = None) -> Self:
+        """One object per folder and process (default: the installed one): composed nodes share
+        the parsed, read-only configuration instead of each parsing every file again."""
+        return _shared(cls, Path(root or config_dir()).resolve())
+
+    # ------------------------------------------------------------ the layout
+    @property
+    def workcell(self) -> Path:
+        return self.root / "workcell"
+
+    @property
+    def risk_model(self) -> Path:
+        return self.workcell / RISK_MODEL
+
+    def increment_model(self, number: int) -> Path:
+        """The model of one step of the incremental case study (workcell/increments/NN)."""
+        return self.workcell / "increments" / f"{number:02d}" / RISK_MODEL
+
+    @property
+    def interface_file(self) -> Path:
+        return self.root / "interface.yaml"
+
+    @property
+    def nodes_file(self) -> Path:
+        return self.root / "nodes.yaml"
+
+    @property
+    def default_controller(self) -> Path:
+        """The shipped policy table."""
+        return self.root / "controllers" / "default.json"
+
+    @property
+    def runtime_properties(self) -> Path:
+        return self.root / "properties" / "runtime.yaml"
+
+    @property
+    def scenarios(self) -> Path:
+        return self.root / "scenarios"
+
+    @property
+    def campaigns(self) -> Path:
+        return self.root / "campaigns"
+
+    @property
+    def dds_profile(self) -> Path:
+        return self.root / "dds" / "fastdds.xml"
+
+    # ------------------------------------------------------------ the contents
+    @cached_property
+    def cell(self) -> Cell:
+        return load_cell(self.risk_model)
+
+    @cached_property
+    def topics(self) -> InterfaceMap:
+        return load_interface(self.interface_file, self.cell)
+
+    @cached_property
+    def nodes(self) -> NodeSettings:
+        return load_node_settings(self.nodes_file)
+
+    def topic(self, key: str) -> str:
+        return self.topics[key].name
+
+
+@lru_cache(maxsize=None)
+def _shared(cls: type[ConfigFolder], root: Path) -> ConfigFolder:
+    return cls(root)

@@ -1,0 +1,1 @@
+"""Perception: the range classifier's pure core (core) and its rclpy node (node)."""

@@ -1,0 +1,14 @@
+# Settings of the nodes a real cell deploys: the same on the twin and on a real cell.
+# (The twin's own timing is in twin.yaml.)  Simulated or real seconds throughout.
+format: cobot-nodes
+version: 1
+
+range_classifier:
+  near: 2.0                # the original twin's nearDist
+  close: 0.5               # the original twin's closeDist
+  reference_scans: 3       # the first scans teach the background contour (nobody may be in the cell)
+  reference_tolerance: 0.15  # a return this close to the contour is background
+
+safety_controller:
+  sensor_timeout: 0.5      # a sensor silent this long counts as a detection (and a fault)
+  settle_time: 3.0         # the devices may take this long to report all effects of one process action

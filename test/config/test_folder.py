@@ -1,0 +1,54 @@
+"""The configuration folder: every file it names is shipped, the deployed nodes' settings load
+and a mistake names the file, the line and the field, and the twin's folder extends it."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from cobot_safety.config.folder import ConfigFolder
+from cobot_safety.config.nodes import load_node_settings
+from cobot_safety.model.source import ModelError
+from cobot_twin.core.config.folder import TwinFolder
+
+CONFIG = Path(__file__).resolve().parents[2] / "config"
+
+
+def test_every_file_the_folder_names_is_in_the_checkout() -> None:
+    folder = TwinFolder(CONFIG)
+    files = [folder.risk_model, folder.increment_model(1), folder.interface_file, folder.nodes_file,
+             folder.default_controller, folder.runtime_properties, folder.dds_profile, folder.geometry_file,
+             folder.timing_file, folder.safety_modes_file, folder.skills_file]
+    assert [f for f in files if not f.is_file()] == []
+    assert folder.scenarios.is_dir() and folder.campaigns.is_dir()
+
+
+def test_the_deployed_nodes_settings_load() -> None:
+    settings = ConfigFolder(CONFIG).nodes
+    assert (settings.range_classifier.near, settings.range_classifier.close) == (2.0, 0.5)
+    assert settings.range_classifier.reference_scans == 3
+    assert (settings.safety_controller.sensor_timeout, settings.safety_controller.settle_time) == (0.5, 3.0)
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("  close: 0.5 ", "  close: 2.5 ", r"range_classifier.close: expected a close distance below the near distance"),
+    ("  reference_scans: 3 ", "  reference_scans: 0 ", r"range_classifier.reference_scans: expected an integer >= 1"),
+])
+def test_a_bad_nodes_file_is_refused_with_its_location(tmp_path, old, new, message) -> None:
+    target = tmp_path / "nodes.yaml"
+    shutil.copy(CONFIG / "nodes.yaml", target)
+    text = target.read_text()
+    assert old in text, f"test setup: {old!r} not in nodes.yaml"
+    target.write_text(text.replace(old, new, 1))
+    with pytest.raises(ModelError, match=rf"nodes.yaml:\d+: {message}"):
+        load_node_settings(target)
+
+
+def test_one_shared_folder_per_folder_and_kind() -> None:
+    assert ConfigFolder.shared(CONFIG) is ConfigFolder.shared(CONFIG)
+    twin = TwinFolder.shared(CONFIG)
+    assert isinstance(twin, ConfigFolder) and twin is not ConfigFolder.shared(CONFIG)
+    assert twin.topics.by_name().keys() == ConfigFolder.shared(CONFIG).topics.by_name().keys()
+    assert twin.geometry.file == str(CONFIG / "cell.yaml")
