@@ -12,7 +12,7 @@ import pytest
 from cobot_safety import encodings
 from cobot_safety.encodings import DistanceClass, classify_distance
 
-MSG_DIR = Path(__file__).resolve().parents[2] / "msg_defs" / "msg"
+MSG_DIR = Path(__file__).resolve().parents[1] / "msg_defs" / "msg"
 CONSTANT = re.compile(r"^\s*uint8\s+([A-Z][A-Z0-9_]*)\s*=\s*(\d+)", re.MULTILINE)
 
 
