@@ -45,7 +45,7 @@ help:
 	@echo "make setup      create $(VENV) with everything pinned, build cobot_msgs into it"
 	@echo "make test       setup, then run the test suite (pytest test/)"
 	@echo "make run        setup, then run the twin: use case U with the synthesised controller (ARGS='--json' etc.)"
-	@echo "make lint       setup, then ruff check"
+	@echo "make lint       setup, then ruff check and the import contracts of .importlinter"
 	@echo "make controller setup, then regenerate config/controllers/default.json (pareto choice, policy table)"
 	@echo "make lock       regenerate requirements-lock.txt from requirements.txt in a scratch venv"
 	@echo "make clean      remove build/ and the setup stamps (forces a re-install, keeps downloads)"
@@ -113,6 +113,7 @@ run: setup
 
 lint: setup
 	$(VENV)/bin/ruff check .
+	$(VENV)/bin/lint-imports --no-cache --no-logo
 
 # The shipped controller: the pareto choice of the models, as a policy table.
 controller: setup
