@@ -8,10 +8,11 @@ own files (cobot_twin.config.folder.TwinFolder).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
-from typing import Self
+from typing import Any, Self, TypeVar
 
 from cobot_safety.config.location import config_dir
 from cobot_safety.config.nodes import NodeSettings, load_node_settings
@@ -20,12 +21,16 @@ from cobot_safety.model.cell import Cell, load_cell
 
 RISK_MODEL = "risk-model.yaml"  # the file name of every cell's model (the case study's and each increment's)
 
+T = TypeVar("T")
+
 
 @dataclass(frozen=True)
 class ConfigFolder:
     """One configuration folder; its files are loaded on first use and then kept."""
 
     root: Path
+    # what was loaded, by name; the shared folders of one root share it (see shared)
+    loaded: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
     def installed(cls) -> Self:
@@ -34,9 +39,16 @@ class ConfigFolder:
 
     @classmethod
     def shared(cls, root: Path | None = None) -> Self:
-        """One object per folder and process (default: the installed one): composed nodes share
-        the parsed, read-only configuration instead of each parsing every file again."""
+        """One object per folder, kind and process (default: the installed folder): composed
+        nodes share the parsed, read-only files, the twin's nodes (a TwinFolder) and the
+        deployed ones (a ConfigFolder) too, instead of each parsing every file again."""
         return _shared(cls, Path(root or config_dir()).resolve())
+
+    def load(self, name: str, loader: Callable[[], T]) -> T:
+        """The contents ``name``, loaded by ``loader`` the first time they are asked for."""
+        if name not in self.loaded:
+            self.loaded[name] = loader()
+        return self.loaded[name]
 
     # ------------------------------------------------------------ the layout
     @property
@@ -81,17 +93,17 @@ class ConfigFolder:
         return self.root / "dds" / "fastdds.xml"
 
     # ------------------------------------------------------------ the contents
-    @cached_property
+    @property
     def cell(self) -> Cell:
-        return load_cell(self.risk_model)
+        return self.load("cell", lambda: load_cell(self.risk_model))
 
-    @cached_property
+    @property
     def topics(self) -> InterfaceMap:
-        return load_interface(self.interface_file, self.cell)
+        return self.load("topics", lambda: load_interface(self.interface_file, self.cell))
 
-    @cached_property
+    @property
     def nodes(self) -> NodeSettings:
-        return load_node_settings(self.nodes_file)
+        return self.load("nodes", lambda: load_node_settings(self.nodes_file))
 
     def topic(self, key: str) -> str:
         return self.topics[key].name
@@ -99,4 +111,9 @@ class ConfigFolder:
 
 @lru_cache(maxsize=None)
 def _shared(cls: type[ConfigFolder], root: Path) -> ConfigFolder:
-    return cls(root)
+    return cls(root, _shared_contents(root))
+
+
+@lru_cache(maxsize=None)
+def _shared_contents(root: Path) -> dict[str, Any]:
+    return {}

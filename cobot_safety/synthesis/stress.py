@@ -24,6 +24,7 @@ from typing import Any
 
 import yaml
 
+from cobot_safety.config.folder import RISK_MODEL
 from cobot_safety.model import expr
 from cobot_safety.model.source import read_plain
 
@@ -138,7 +139,7 @@ def member(risk_model: Path, workers: int, out: Path) -> Path:
                     entry["prod_guard"] = _rename(entry["prod_guard"], {v: worker_name(v, k) for v in WORKER_VARIABLES})
                 actions[worker_name(a, k)] = entry
     (out / "process.yaml").write_text(yaml.safe_dump(process, sort_keys=False))
-    path = out / "risk-model.yaml"
+    path = out / RISK_MODEL
     path.write_text(yaml.safe_dump(risk, sort_keys=False))
     return path
 

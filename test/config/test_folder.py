@@ -50,5 +50,6 @@ def test_one_shared_folder_per_folder_and_kind() -> None:
     assert ConfigFolder.shared(CONFIG) is ConfigFolder.shared(CONFIG)
     twin = TwinFolder.shared(CONFIG)
     assert isinstance(twin, ConfigFolder) and twin is not ConfigFolder.shared(CONFIG)
-    assert twin.topics.by_name().keys() == ConfigFolder.shared(CONFIG).topics.by_name().keys()
+    assert twin.cell is ConfigFolder.shared(CONFIG).cell  # parsed once for the twin's and the deployed nodes
+    assert ConfigFolder(CONFIG).cell is not twin.cell  # a folder of its own reads afresh
     assert twin.geometry.file == str(CONFIG / "cell.yaml")

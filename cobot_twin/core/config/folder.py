@@ -5,7 +5,6 @@ twin's timing, the safety modes' limits and the process controller's skills."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 from pathlib import Path
 
 from cobot_safety.config.folder import ConfigFolder
@@ -34,14 +33,14 @@ class TwinFolder(ConfigFolder):
         return self.root / "skills.yaml"
 
     # ------------------------------------------------------------ its contents
-    @cached_property
+    @property
     def geometry(self) -> CellConfig:
-        return load_cell_config(self.geometry_file)
+        return self.load("geometry", lambda: load_cell_config(self.geometry_file))
 
-    @cached_property
+    @property
     def twin(self) -> TwinConfig:
-        return load_twin_config(self.timing_file)
+        return self.load("twin", lambda: load_twin_config(self.timing_file))
 
-    @cached_property
+    @property
     def modes(self) -> SafetyModes:
-        return load_safety_modes(self.safety_modes_file)
+        return self.load("modes", lambda: load_safety_modes(self.safety_modes_file))
