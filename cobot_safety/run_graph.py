@@ -23,19 +23,20 @@ import time
 from datetime import datetime, timezone
 from pathlib import Path
 
-from cobot_safety import bags
-from cobot_safety.interface.topics import Device, load_interface
+from cobot_safety.config.folder import ConfigFolder
+from cobot_safety.config.location import ConfigNotFound
+from cobot_safety.interface.topics import Device
 from cobot_safety.launch import DomainUnavailableError, lease_domain_id
 from cobot_safety.launch.domain import environment_note
-from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import ConfigNotFound, config_dir
+from cobot_safety.record import bags
 from cobot_safety.run.faults import FaultKind, parse_fault
 from cobot_safety.run.graph import GraphOptions, Node, build
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import RunPlan
 from cobot_safety.run.summary import RunSummary, summarise
-from cobot_twin.core.config import load_cell_config, load_twin_config
+from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scenario import load_scenario, scenario_path
 
 EXIT_USAGE = 2
@@ -75,11 +76,9 @@ def parser() -> argparse.ArgumentParser:
 
 def _options(args: argparse.Namespace) -> RunPlan:
     """The run's plan from the command line and the configuration folder (ModelError, ValueError on bad input)."""
-    folder = config_dir()
-    cell = load_cell(folder / "workcell" / "risk-model.yaml")
-    topics = load_interface(folder / "interface.yaml", cell)
-    geometry, twin = load_cell_config(folder / "cell.yaml"), load_twin_config(folder / "twin.yaml")
-    scenario = load_scenario(scenario_path(args.scenario, folder / "scenarios"), geometry, set(cell.process.constants))
+    folder = TwinFolder.installed()
+    cell, topics, geometry, twin = folder.cell, folder.topics, folder.geometry, folder.twin
+    scenario = load_scenario(scenario_path(args.scenario, folder.scenarios), geometry, set(cell.process.constants))
     waits = [float(w) for w in args.waits.split(",")] if args.waits else None
     if waits is not None:
         scenario = scenario.with_waits(waits)
@@ -111,16 +110,15 @@ def _options(args: argparse.Namespace) -> RunPlan:
                    remaps=tuple(args.remap), discovery_timeout_s=args.discovery_timeout)
 
 
-def _controller(name: str | None, folder: Path, cell: Cell) -> tuple[str | None, Path | None, dict[str, float]]:
+def _controller(name: str | None, folder: ConfigFolder, cell: Cell) -> tuple[str | None, Path | None, dict[str, float]]:
     """(what the controller node gets, the policy table's file, the table's design parameters for the people).
 
     A baseline ('none', 'always-stop') has no table; no name means the shipped default table."""
     if name in ("none", "always-stop"):
         return name, None, {}
-    from cobot_safety.controller.node import DEFAULT_TABLE
     from cobot_safety.controller.table import PolicyTable
 
-    file = Path(name) if name else folder.joinpath(*DEFAULT_TABLE)
+    file = Path(name) if name else folder.default_controller
     table = PolicyTable.load(file)
     constants = {k: float(v) for k, v in table.meta.get("constants", {}).items() if k in cell.process.parameters}
     return str(file), file, constants

@@ -22,6 +22,7 @@ from typing import Any
 
 from cobot_msgs.msg import OperatorNotification, RiskState
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.controller.layer import Arrivals, SafetyLayer, load_policy
 from cobot_safety.interface.bindings import bind, check_table_encodings
 from cobot_safety.interface.convert import (
@@ -31,12 +32,10 @@ from cobot_safety.interface.convert import (
     risk_state_fields,
 )
 from cobot_safety.interface.topics import Device
+from cobot_safety.node_common import add_common, fill
 from cobot_safety.sim.member import LockstepNode, StepInfo
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.spin import node_process
-from cobot_twin.nodes.common import Setup, add_common, fill
-
-DEFAULT_TABLE = ("controllers", "default.json")
 
 
 def message_class(type_name: str) -> Any:
@@ -50,14 +49,15 @@ class SafetyControllerNode(LockstepNode):
 
     def __init__(self, args: argparse.Namespace, name: str = "safety_controller") -> None:
         super().__init__(name)
-        self.setup = setup = Setup.of(args)
+        self.setup = setup = ConfigFolder.shared(args.config)
         self.cell = setup.cell
         self.bindings = bind(self.cell)
-        chosen = load_policy(args.controller, setup.folder.joinpath(*DEFAULT_TABLE), self.cell, setup.twin.settle_time)
+        settings = setup.nodes.safety_controller
+        chosen = load_policy(args.controller, setup.default_controller, self.cell, settings.settle_time)
         self.description, self.sha256 = chosen.description, chosen.sha256
         if chosen.table is not None:
             check_table_encodings(self.bindings, chosen.table.encodings, self.description)
-        self.layer = SafetyLayer(self.cell, chosen.policy, setup.twin.sensor_timeout)
+        self.layer = SafetyLayer(self.cell, chosen.policy, settings.sensor_timeout)
         monitored = self.cell.risk.interface.monitored
         self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
         for var in monitored:

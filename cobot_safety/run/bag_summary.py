@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.bags import custom_data, typestore
+from cobot_safety.record.bags import custom_data, typestore
 from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
 from cobot_safety.interface.topics import Channel, Device, InterfaceMap
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from cobot_safety.paths import ConfigNotFound, config_dir
+from cobot_safety.config.location import ConfigNotFound, config_dir
 from cobot_safety.run.bag_summary import FactorOutcome, read_bag
 from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.outcome import RunOutcome

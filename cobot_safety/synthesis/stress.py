@@ -24,6 +24,7 @@ from typing import Any
 
 import yaml
 
+from cobot_safety.config.folder import RISK_MODEL
 from cobot_safety.model import expr
 from cobot_safety.model.source import read_plain
 
@@ -138,7 +139,7 @@ def member(risk_model: Path, workers: int, out: Path) -> Path:
                     entry["prod_guard"] = _rename(entry["prod_guard"], {v: worker_name(v, k) for v in WORKER_VARIABLES})
                 actions[worker_name(a, k)] = entry
     (out / "process.yaml").write_text(yaml.safe_dump(process, sort_keys=False))
-    path = out / "risk-model.yaml"
+    path = out / RISK_MODEL
     path.write_text(yaml.safe_dump(risk, sort_keys=False))
     return path
 
@@ -148,13 +149,13 @@ def generate(risk_model: Path, workers: int, out: Path, controller: Path | None 
     policy table (default: the shipped controller) as ``out/model.pm``."""
     import json
 
+    from cobot_safety.config.folder import ConfigFolder
     from cobot_safety.model.cell import load_cell
-    from cobot_safety.paths import config_dir
     from cobot_safety.synthesis.design_space import parse_controller
     from cobot_safety.synthesis.generator import Generator
 
     cell = load_cell(member(risk_model, workers, out))
-    table = json.loads((controller or config_dir() / "controllers" / "default.json").read_text())
+    table = json.loads((controller or ConfigFolder.installed().default_controller).read_text())
     config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
     path = out / "model.pm"
     path.write_text(Generator(cell).generate("mdp", {}, configuration=config).text)
