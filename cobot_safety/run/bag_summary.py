@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.record.bags import custom_data, typestore
 from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
 from cobot_safety.interface.topics import Channel, Device, InterfaceMap
+from cobot_safety.record.bags import custom_data, typestore
 
 ACTIVE = (FactorPhase.ACT, FactorPhase.MIT1, FactorPhase.MIT2)  # detected, being mitigated
 
