@@ -16,6 +16,7 @@ from typing import Any
 from cobot_safety.campaign.coverage import Cover, Coverage, names
 from cobot_safety.campaign.store import folder_of
 from cobot_safety.campaign.timeline import png
+from cobot_safety.files import write_atomic
 from cobot_safety.model.cell import Cell
 
 STYLE = """
@@ -131,6 +132,4 @@ def write_report(path: Path, title: str, parameters: dict[str, str], results: Se
             f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
             f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"
             f"{_failures(results)}{_coverage(coverage, cell, reachable_from)}<h2>Tests</h2>{tests}</body></html>")
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(html)
-    tmp.replace(path)
+    write_atomic(path, html)

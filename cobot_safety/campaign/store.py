@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import shutil
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.vectors import TestVector
+from cobot_safety.files import write_atomic
 
 FORMAT = "cobot-campaign-run"
 RESULT = "result.json"
@@ -65,10 +65,8 @@ def folder_of(out: Path, index: int) -> Path:
 
 
 def write_json(path: Path, data: Any) -> None:
-    """Write whole or not at all: a temporary file renamed over the target."""
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=1, sort_keys=True))
-    os.replace(tmp, path)
+    """Write whole or not at all: a campaign killed mid-write is resumed from these files."""
+    write_atomic(path, json.dumps(data, indent=1, sort_keys=True))
 
 
 def prepare(out: Path, plan: Plan) -> tuple[list[TestVector], list[dict[str, Any]]]:

@@ -17,39 +17,8 @@ from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
 from cobot_safety.model.expr import evaluate
 
 
-class NoController:
-    """Never acts; its risk state stays inactive."""
-
-    def __init__(self, cell: Cell) -> None:
-        self._view: dict[str, int] = {}
-        self._phases = {f.phase: int(FactorPhase.INACT) for f in cell.factors}
-
-    @property
-    def view(self) -> dict[str, int]:
-        return self._view
-
-    @property
-    def phases(self) -> dict[str, int]:
-        return self._phases
-
-    @property
-    def failsafe(self) -> str | None:
-        return None
-
-    @property
-    def unknowns(self) -> int:
-        return 0  # a baseline knows every observation
-
-    def start(self, view: Mapping[str, int]) -> None:
-        self._view = dict(view)
-
-    def respond(self, now: float, observed: dict[str, int], lost: frozenset[str], reset: bool,
-                response: Response) -> None:
-        self._view = observed
-
-
-class AlwaysStop:
-    """Stops on any trip; the tripped factors' phases go active, then mitigated once the robot stopped."""
+class _Baseline:
+    """What both baselines share: they know every observation and keep the last one."""
 
     def __init__(self, cell: Cell) -> None:
         self.cell = cell
@@ -75,6 +44,18 @@ class AlwaysStop:
 
     def start(self, view: Mapping[str, int]) -> None:
         self._view = dict(view)
+
+
+class NoController(_Baseline):
+    """Never acts; its risk state stays inactive."""
+
+    def respond(self, now: float, observed: dict[str, int], lost: frozenset[str], reset: bool,
+                response: Response) -> None:
+        self._view = observed
+
+
+class AlwaysStop(_Baseline):
+    """Stops on any trip; the tripped factors' phases go active, then mitigated once the robot stopped."""
 
     def respond(self, now: float, observed: dict[str, int], lost: frozenset[str], reset: bool,
                 response: Response) -> None:

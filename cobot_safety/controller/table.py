@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
+from cobot_safety.files import write_atomic
+
 FORMAT = "cobot-policy-table"
 VERSION = 1
 
@@ -93,9 +95,7 @@ class PolicyTable:
 
     def write(self, path: Path) -> None:
         """Write atomically: a reader never sees half a table."""
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(json.dumps(self.to_json(), indent=1) + "\n")
-        tmp.replace(path)
+        write_atomic(path, json.dumps(self.to_json(), indent=1) + "\n")
 
     @classmethod
     def load(cls, path: Path) -> "PolicyTable":

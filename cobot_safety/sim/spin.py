@@ -18,6 +18,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from cobot_safety.files import write_atomic
+
 SLICE_S = 0.02
 DUMP_SIGNAL = signal.SIGUSR1  # the launcher sends it before SIGKILL: every thread's stack to stderr
 
@@ -125,6 +127,4 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
 
 
 def write_summary(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    tmp.replace(path)
+    write_atomic(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
