@@ -8,8 +8,16 @@ from pathlib import Path
 
 import pytest
 
+from cobot_safety.model.cell import Cell, load_cell
+
 REPO = Path(__file__).resolve().parents[1]
 HELPERS = Path(__file__).resolve().parent / "integration" / "helpers"
+
+
+@pytest.fixture(scope="session")
+def cell() -> Cell:
+    """The shipped work cell (config/workcell), loaded once for the whole session."""
+    return load_cell(REPO / "config" / "workcell" / "risk-model.yaml")
 
 
 @pytest.fixture

@@ -42,9 +42,9 @@ def model_figures() -> dict[str, dict[str, float] | None]:
     """Table 6's productivity and risk of the shipped controller and of none."""
     from cobot_safety.campaign.session import default_table
     from cobot_safety.model.cell import load_cell
-    from cobot_safety.synthesis.design_space import parse_controller
-    from cobot_safety.synthesis.evaluate import Evaluator
-    from cobot_safety.synthesis.generator import Configuration
+    from cobot_safety.synthesis.generation.design_space import parse_controller
+    from cobot_safety.synthesis.generation.generator import Configuration
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
 
     cell = load_cell(config_dir() / "workcell" / "risk-model.yaml")
     table = json.loads(default_table().read_text())

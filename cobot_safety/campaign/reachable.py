@@ -29,8 +29,8 @@ def controller_states(cell: Cell, table_file: Path) -> tuple[dict[str, np.ndarra
     """Every state variable's value per model state, and which states the table's controller reaches."""
     import json
 
-    from cobot_safety.synthesis.design_space import parse_controller
-    from cobot_safety.synthesis.policy import extract
+    from cobot_safety.synthesis.generation.design_space import parse_controller
+    from cobot_safety.synthesis.search.policy import extract
 
     data = json.loads(Path(table_file).read_text())
     described = data.get("configuration") or {}

@@ -37,8 +37,9 @@ from dataclasses import dataclass, field
 from cobot_safety.controller.core import Controller, Step, Unknown
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.encodings import FactorPhase, SafetyMode
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.expr import evaluate
+from cobot_safety.model.names import SAFETY_MODE as SAFETY_MODE_VARIABLE
 
 NONE = "none"
 MAX_TURNS = 20  # more turns without reaching a fixpoint: the table loops

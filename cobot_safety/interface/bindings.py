@@ -23,7 +23,7 @@ from enum import IntEnum
 
 from cobot_safety import encodings as enc
 from cobot_safety.model.cell import Cell
-from cobot_safety.model.risk import Channel
+from cobot_safety.model.risk import VariableMessages
 
 
 class BindingError(ValueError):
@@ -94,7 +94,7 @@ class Binding:
         return self.names[value] if self.names else str(value)
 
 
-def _field(cell: Cell, var: str, item: Channel, channel: str | None, message: str | None) -> Field | None:
+def _field(cell: Cell, var: str, item: VariableMessages, channel: str | None, message: str | None) -> Field | None:
     if channel is None or message is None:
         return None
     if message not in VALUE_FIELDS:
@@ -112,7 +112,7 @@ def _field(cell: Cell, var: str, item: Channel, channel: str | None, message: st
     return Field(channel, message, field, enum, tuple(select))
 
 
-def _check_values(cell: Cell, var: str, item: Channel, status: Field) -> tuple[str, ...] | None:
+def _check_values(cell: Cell, var: str, item: VariableMessages, status: Field) -> tuple[str, ...] | None:
     names = cell.variable_values().get(var)
     enum = status.enum
     if names is not None:

@@ -11,7 +11,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from cobot_safety.interface.bindings import Binding
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
+from cobot_safety.model.names import SAFETY_MODE as SAFETY_MODE_VARIABLE
 
 
 @dataclass(frozen=True)

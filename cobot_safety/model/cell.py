@@ -2,22 +2,24 @@
 
 Names flow both ways between the two files (the process refers to factor
 phases and mishap probabilities, the risk model to process variables), so the
-cross-checks live here.  ``load_cell`` is the one entry point the rest of the
-tool chain uses.
+cross-checks live here, and so does the check that the names the generator
+makes up from both (:mod:`cobot_safety.model.names`) do not clash.
+``load_cell`` is the one entry point the rest of the tool chain uses.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.model import names
+from cobot_safety.model.code import Origin
 from cobot_safety.model.process import CONTROLLER_TURN, Actor, ProcessModel, load_process
-from cobot_safety.model.risk import PHASES, Factor, RiskModel, load_risk
+from cobot_safety.model.risk import PHASES, Factor, Option, RiskModel
+from cobot_safety.model.risk_loader import load_risk
 
-SAFETY_MODE_VARIABLE = "safmod"
 TURN_VARIABLE = "turn"
 TOKEN_VARIABLE = "token"
 CONTROLLER_ENABLE = "dpSC"
@@ -88,7 +90,7 @@ class Cell:
         """The value names of every enumerated state variable (index = value): safety mode,
         activities, factor phases and the process's enumerated variables.  The one home of
         these names; the policy table and the message bindings take them from here."""
-        result: dict[str, tuple[str, ...]] = {SAFETY_MODE_VARIABLE: tuple(self.risk.safety_modes)}
+        result: dict[str, tuple[str, ...]] = {names.SAFETY_MODE: tuple(self.risk.safety_modes)}
         for actor in self.process.actors.values():
             result[actor.activity_variable] = self.risk.activity_names
         for var in self.process.variables.values():
@@ -99,10 +101,10 @@ class Cell:
         return result
 
     def generated_formulas(self) -> set[str]:
-        return names.formulas(self)
+        return names.formulas(self.factors, self.process.domains)
 
     def state_variables(self) -> set[str]:
-        found = {TURN_VARIABLE, TOKEN_VARIABLE, SAFETY_MODE_VARIABLE}
+        found = {TURN_VARIABLE, TOKEN_VARIABLE, names.SAFETY_MODE}
         found |= {a.activity_variable for a in self.process.actors.values()}
         found |= {f.phase for f in self.factors}
         return found | set(self.process.variables)
@@ -119,6 +121,56 @@ class Cell:
 
     def scope(self) -> set[str]:
         return self.state_variables() | self.value_names() | set(self.risk.predicates) | self.generated_formulas()
+
+
+def _options(f: Factor) -> Iterator[tuple[str, Option]]:
+    """Each option of ``f`` with how an error message calls it."""
+    for word, options in (("mitigation", f.mitigations), ("resumption", f.resumptions)):
+        for o in options:
+            yield f"{f.name} {word} {o.name!r}", o
+
+
+def _generated(cell: Cell) -> Iterator[tuple[str, str, str, Origin]]:
+    """(kind of name, name, what it stands for, where that comes from) of every generated name."""
+    interface = cell.risk.interface.origin
+    yield "action", names.IDLE, "the controller's idle step", interface
+    yield "action", names.SHUTDOWN, "the end of the cycle", interface
+    for f in cell.factors:
+        yield "action", names.escalation(f), f"the escalation of {f.name} into a mishap", f.origin
+        yield "action", names.detection(f), f"the detection of {f.name}", f.origin
+        yield "action", names.mitigated(f), f"the end of {f.name}'s mitigation", f.origin
+        for kind, word in ((names.MITIGATION, "mitigation"), (names.RESUMPTION, "resumption")):
+            yield "action", names.no_activity_switch(f, kind), f"{f.name}'s {word} without an activity switch", f.origin
+        for what, o in _options(f):
+            yield "action", names.mode_switch(f, o), f"the safety-mode switch of {what}", o.origin
+            yield "action", names.safety_function(f, o), f"the safety-function step of {what}", o.origin
+            if o.event:
+                yield "action", names.activity_switch(f, o), f"the activity switch of {what}", o.origin
+            yield "constant", names.option_id(f, o), f"the value of {what}", o.origin
+        for kind, word in ((names.MITIGATION, "mitigation"), (names.RESUMPTION, "resumption")):
+            yield "constant", names.decision(f, kind), f"the decision parameter of {f.name}'s {word}", f.origin
+            yield "choice key", names.choice_key(f, kind), f"the choice of {f.name}'s {word}", f.origin
+    # last, so that a clash with a generated name is reported at the process command
+    for command in cell.process.commands:
+        # the process may add its own end-of-cycle steps (the case study switches the operator off)
+        meaning = "the end of the cycle" if command.action == names.SHUTDOWN else f"the process action {command.action!r}"
+        yield "action", command.action, meaning, command.origin
+
+
+def check_generated_names_distinct(cell: Cell) -> None:
+    """Fail, at the later of the two in the model files, if two different things would get the
+    same generated name: their commands and rewards would be one, silently.  Two factors with an
+    option of the same name would share action names (see :mod:`cobot_safety.model.names`)."""
+    seen: dict[tuple[str, str], str] = {}
+    for kind, name, meaning, origin in _generated(cell):
+        first = seen.setdefault((kind, name), meaning)
+        if first != meaning:
+            raise origin.error(
+                f"a name that gives distinct generated {kind} names (option names must differ across factors "
+                "and between a factor's mitigations and resumptions; events within a factor; process actions "
+                "from the controller's)",
+                f"{name!r} both for {first} and for {meaning}",
+            )
 
 
 def _check_unique(cell: Cell) -> None:
@@ -217,11 +269,11 @@ def load_cell(risk_model: Path) -> Cell:
     process = load_process(risk.process_file)
     cell = Cell(risk, process)
     _check_unique(cell)
-    names.check_distinct(cell)
+    check_generated_names_distinct(cell)
     _check_actors(cell)
     _check_references(cell)
     _check_codes(cell)
     return cell
 
 
-__all__ = ["Cell", "load_cell"]
+__all__ = ["Cell", "check_generated_names_distinct", "load_cell"]

@@ -10,8 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cobot_safety.model.names import SAFETY_CONTROLLER
+
 CLOCK = "clock"
-SAFETY_CONTROLLER = "safety_controller"
 SNOOPER = "snooper"
 
 # name -> module; the operators come from the scenario (one node per person).

@@ -17,18 +17,18 @@ from typing import Any, Sequence
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.model.source import ModelError
 from cobot_safety.paths import ConfigNotFound, config_file
-from cobot_safety.synthesis import scale_cli
-from cobot_safety.synthesis.design_space import (
+from cobot_safety.synthesis.generation.design_space import (
     UsageError,
     all_configurations,
     label,
     parse_constants,
     parse_controller,
 )
-from cobot_safety.synthesis.family import available_cores
-from cobot_safety.synthesis.generator import Configuration
-from cobot_safety.synthesis.policy import PolicyConflict
-from cobot_safety.synthesis.storm import StormError
+from cobot_safety.synthesis.generation.generator import Configuration
+from cobot_safety.synthesis.search.policy import PolicyConflict
+from cobot_safety.synthesis.storm.engine import StormError
+from cobot_safety.synthesis.storm.family import available_cores
+from cobot_safety.synthesis.study import scale_cli
 
 DEFAULT_MODEL = ("workcell", "risk-model.yaml")
 TURN_BASED, CONCURRENT = "turn-based", "multi-event-concurrent"  # the controller designs export-prism writes
@@ -60,7 +60,7 @@ def _emit(data: Any) -> None:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.evaluate import Evaluator
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
 
     cell = _cell(args)
     constants = parse_constants(cell, args.const)
@@ -88,7 +88,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.check import Checker, Thresholds, render
+    from cobot_safety.synthesis.storm.check import Checker, Thresholds, render
 
     cell = _cell(args)
     constants = parse_constants(cell, args.const)
@@ -108,10 +108,10 @@ def _export_concurrent(args: argparse.Namespace) -> int:
     """The multi-event-concurrent design: an MDP whose options are the scheduler's, so nothing to fix."""
     import hashlib
 
-    from cobot_safety.model.concurrent_risk import load_concurrent_risk
+    from cobot_safety.model.concurrent.loader import load_concurrent_risk
     from cobot_safety.synthesis.concurrent.generator import generate
-    from cobot_safety.synthesis.increments import NUMBERS
-    from cobot_safety.synthesis.increments import path as increment_path
+    from cobot_safety.synthesis.study.increments import NUMBERS
+    from cobot_safety.synthesis.study.increments import path as increment_path
 
     for option, value in (("--controller", args.controller), ("--const", args.const)):
         if value:
@@ -134,7 +134,7 @@ def _export_concurrent(args: argparse.Namespace) -> int:
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.generator import Generator
+    from cobot_safety.synthesis.generation.generator import Generator
 
     if args.design == CONCURRENT:
         return _export_concurrent(args)
@@ -158,7 +158,7 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def cmd_pareto(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.pareto import SearchSettings, search, write_outputs
+    from cobot_safety.synthesis.search.pareto import SearchSettings, search, write_outputs
 
     cell = _cell(args)
     constants = parse_constants(cell, args.const)
@@ -180,8 +180,8 @@ def cmd_pareto(args: argparse.Namespace) -> int:
 
 
 def cmd_policy(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.evaluate import Evaluator
-    from cobot_safety.synthesis.policy import extract
+    from cobot_safety.synthesis.search.policy import extract
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
 
     cell = _cell(args)
     constants = parse_constants(cell, args.const)

@@ -18,9 +18,9 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Sequence
 
+from cobot_safety.model.names import SAFETY_CONTROLLER
 from cobot_safety.model.source import ModelError
 from cobot_safety.paths import ConfigNotFound
-from cobot_safety.run.graph import SAFETY_CONTROLLER
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2

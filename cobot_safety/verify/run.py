@@ -11,8 +11,8 @@ from typing import Any
 from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, InterfaceMap, load_interface
 from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.names import SAFETY_CONTROLLER
 from cobot_safety.paths import config_dir
-from cobot_safety.run.graph import SAFETY_CONTROLLER
 from cobot_safety.verify.check import Verdict, check
 from cobot_safety.verify.properties import PropertyFile, load_properties
 from cobot_safety.verify.signals import HLOC, Signals, atoms, constants, definitions, event_names

@@ -19,8 +19,9 @@ import numpy as np
 
 from cobot_safety.encodings import Activity, Region, WorkpieceAction, WorkpiecePlace
 from cobot_safety.interface.topics import Channel
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.expr import evaluate
+from cobot_safety.model.names import SAFETY_MODE as SAFETY_MODE_VARIABLE
 from cobot_safety.model.process import Command
 from cobot_safety.model.source import load_yaml
 from cobot_safety.paths import config_file

@@ -31,8 +31,8 @@ def time_cli(setting: str, *extra: str) -> float:
 
 def time_one_build_per_configuration(setting: str) -> float:
     from cobot_safety.model.cell import load_cell
-    from cobot_safety.synthesis.design_space import all_configurations
-    from cobot_safety.synthesis.evaluate import Evaluator
+    from cobot_safety.synthesis.generation.design_space import all_configurations
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
 
     cell = load_cell(REPO / "config" / "workcell" / "risk-model.yaml")
     evaluator = Evaluator(cell, setting)

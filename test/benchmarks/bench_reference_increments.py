@@ -17,7 +17,7 @@ import sys
 import time
 from pathlib import Path
 
-from cobot_safety.synthesis import storm_mdp
+from cobot_safety.synthesis.storm import mdp as storm_mdp
 
 REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments" / "generated"
 

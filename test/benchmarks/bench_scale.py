@@ -1,4 +1,4 @@
-"""Benchmark: the whole of Table 4 (``cobot_safety.synthesis.scale``), timed per increment.
+"""Benchmark: the whole of Table 4 (``cobot_safety.synthesis.study.scale``), timed per increment.
 
     .venv/bin/python test/benchmarks/bench_scale.py [--source project|reference] [--reference DIR]
 
@@ -18,7 +18,7 @@ import argparse
 import sys
 import time
 
-from cobot_safety.synthesis import scale
+from cobot_safety.synthesis.study import scale
 
 PRISM_07_A = 38.7  # s, PRISM 4.8.1, query (a) on increment 07
 

@@ -2,7 +2,7 @@
 
     .venv/bin/python test/benchmarks/bench_stress.py [--workers 0 1 2] [--engines sparse dd hybrid] [--timeout 600]
 
-For each member (cobot_safety.synthesis.stress), generates the MDP of the
+For each member (cobot_safety.synthesis.study.stress), generates the MDP of the
 shipped controller's configuration, then builds and checks it with each
 engine in a child process of its own.  Per member and engine, it prints the
 states, transitions, the time to build, the time to check two properties
@@ -68,7 +68,7 @@ def main() -> None:
         child(*args.child)
         return
     from cobot_safety.paths import config_dir
-    from cobot_safety.synthesis import stress
+    from cobot_safety.synthesis.study import stress
 
     with tempfile.TemporaryDirectory(prefix="bench-stress-") as tmp:
         for n in args.workers:

@@ -1,19 +1,14 @@
-"""The shipped cell and campaigns."""
+"""The shipped campaigns (the cell fixture is in test/conftest.py)."""
 
 from __future__ import annotations
 
 import pytest
 
 from cobot_safety.campaign.spec import Campaign, load_campaign
-from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.paths import config_dir
 
 
 @pytest.fixture(scope="session")
-def cell() -> Cell:
-    return load_cell(config_dir() / "workcell" / "risk-model.yaml")
-
-
-@pytest.fixture(scope="session")
-def campaign_u(cell) -> Campaign:
+def campaign_u(cell: Cell) -> Campaign:
     return load_campaign(config_dir() / "campaigns" / "U.yaml", cell)

@@ -1,4 +1,4 @@
-"""The shipped work cell, and broken copies of its model files."""
+"""Broken copies of the shipped configuration (the cell fixture is in test/conftest.py)."""
 
 from __future__ import annotations
 
@@ -8,14 +8,7 @@ from typing import Callable
 
 import pytest
 
-from cobot_safety.model.cell import Cell, load_cell
-
 CONFIG = Path(__file__).resolve().parents[2] / "config"
-
-
-@pytest.fixture(scope="session")
-def cell() -> Cell:
-    return load_cell(CONFIG / "workcell" / "risk-model.yaml")
 
 
 @pytest.fixture

@@ -8,15 +8,7 @@ from typing import Callable
 
 import pytest
 
-from cobot_safety.model.cell import Cell, load_cell
-
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "workcell"
-RISK_MODEL = CONFIG / "risk-model.yaml"
-
-
-@pytest.fixture(scope="session")
-def cell() -> Cell:
-    return load_cell(RISK_MODEL)
 
 
 @pytest.fixture

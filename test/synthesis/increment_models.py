@@ -9,7 +9,8 @@ from __future__ import annotations
 from functools import cache
 from pathlib import Path
 
-from cobot_safety.synthesis import increments, storm_mdp
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.study import increments
 
 REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
 GENERATED = REFERENCE / "generated"

@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 import stormpy
 
-from cobot_safety.synthesis.evaluate import property_suite
-from cobot_safety.synthesis.storm import model_file
+from cobot_safety.synthesis.storm.engine import model_file
+from cobot_safety.synthesis.storm.evaluate import property_suite
 
 HERE = Path(__file__).resolve()
 REFERENCE = HERE.parents[2].parent / "shared" / "reference" / "hrc2"
@@ -91,7 +91,7 @@ class ReferenceModel:
 
 def decision_constants(config_json: dict[str, str] | None, cell) -> dict[str, int]:
     """The reference's decision constants for one of the project's configurations."""
-    from cobot_safety.synthesis.design_space import slots
+    from cobot_safety.synthesis.generation.design_space import slots
 
     if config_json is None:
         return {"dpSC": 0, **{s.decision: 0 for s in slots(cell)}}

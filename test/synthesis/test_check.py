@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.check import Checker, render
-from cobot_safety.synthesis.design_space import parse_controller
+from cobot_safety.synthesis.generation.design_space import parse_controller
+from cobot_safety.synthesis.storm.check import Checker, render
 
 ALL_STOP = "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit3,HS=stopped"
 HAND_GUIDED = "HC=HCHguidAud,HCres=HCres2,HRW=HRWmit2,HS=ssmon"

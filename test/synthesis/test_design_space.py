@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.design_space import (
+from cobot_safety.synthesis.generation.design_space import (
     UsageError,
     all_configurations,
     describe,

@@ -8,9 +8,9 @@ import re
 import pytest
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.design_space import all_configurations, parse_controller
-from cobot_safety.synthesis.generator import Generator
-from cobot_safety.synthesis.storm import build, parse_program
+from cobot_safety.synthesis.generation.design_space import all_configurations, parse_controller
+from cobot_safety.synthesis.generation.generator import Generator
+from cobot_safety.synthesis.storm.engine import build, parse_program
 
 BEST = "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=ssmon"
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.gradient import (
+from cobot_safety.synthesis.generation.gradient import (
     fit_to_actor,
     mitigation_update,
     most_permissive,

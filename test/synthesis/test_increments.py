@@ -18,10 +18,11 @@ from typing import Callable
 import pytest
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_risk import load_concurrent_risk
+from cobot_safety.model.concurrent.loader import load_concurrent_risk
 from cobot_safety.model.source import ModelError
-from cobot_safety.synthesis import increments, storm_mdp
 from cobot_safety.synthesis.concurrent.generator import generate
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.study import increments
 
 from .increment_models import mdp
 

@@ -16,8 +16,9 @@ import re
 import pytest
 import stormpy
 
-from cobot_safety.synthesis import increments, storm_mdp
-from cobot_safety.synthesis.storm import builder_options, model_file
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.storm.engine import builder_options, model_file
+from cobot_safety.synthesis.study import increments
 
 from .increment_models import GENERATED, REFERENCE, figures, mdp, text
 

@@ -16,9 +16,9 @@ import pytest
 from cobot_safety.model import names
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.model.source import ModelError
-from cobot_safety.synthesis.design_space import all_configurations
-from cobot_safety.synthesis.generator import Generator
-from cobot_safety.synthesis.writer import Writer
+from cobot_safety.synthesis.generation.design_space import all_configurations
+from cobot_safety.synthesis.generation.generator import Generator
+from cobot_safety.synthesis.generation.writer import Writer
 
 Broken = Callable[[str, str, str], Path]
 REWARD_ITEM = re.compile(r"^\[(\w+)\] .* : .*;$")
@@ -37,7 +37,7 @@ def _line_of(path: Path, error: ModelError) -> str:
 
 def _every_action_name(cell: Cell) -> set[str]:
     """Everything names.py can call an action of this cell."""
-    result = {names.IDLE, names.FINAL, *cell.process.actions}
+    result = {names.IDLE, names.SHUTDOWN, *cell.process.actions}
     for f in cell.factors:
         result |= {names.escalation(f), names.detection(f), names.mitigated(f)}
         result |= {names.no_activity_switch(f, kind) for kind in (names.MITIGATION, names.RESUMPTION)}

@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from cobot_safety.synthesis.pareto import Candidate, choose, non_dominated
+from cobot_safety.synthesis.search.pareto import Candidate, choose, non_dominated
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -44,8 +44,8 @@ def test_nothing_feasible_is_said_and_not_relaxed(tmp_path: Path) -> None:
 
 def test_configurations_that_break_well_formedness_are_out(cell) -> None:
     """HS=stopped makes HC undetectable (HC needs a permissive mode): Table 3 asks EF(HC & !final)."""
-    from cobot_safety.synthesis.design_space import parse_controller
-    from cobot_safety.synthesis.pareto import well_formedness_violations
+    from cobot_safety.synthesis.generation.design_space import parse_controller
+    from cobot_safety.synthesis.search.pareto import well_formedness_violations
 
     stops = parse_controller(cell, "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=stopped")
     limits = parse_controller(cell, "HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=pflim")

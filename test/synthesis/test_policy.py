@@ -11,8 +11,8 @@ import pytest
 from cobot_safety.controller.core import Controller, Step, Unknown
 from cobot_safety.controller.table import PolicyTable, TableError
 from cobot_safety.model.cell import TURN_VARIABLE, Cell, load_cell
-from cobot_safety.synthesis.design_space import parse_controller
-from cobot_safety.synthesis.policy import PolicyConflict, extract
+from cobot_safety.synthesis.generation.design_space import parse_controller
+from cobot_safety.synthesis.search.policy import PolicyConflict, extract
 
 CONTROLLERS = ["HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=ssmon", "HC=HCStOffVis,HCres=HCres,HRW=HRWmit3,HS=pflim"]
 

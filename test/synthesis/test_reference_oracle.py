@@ -14,8 +14,8 @@ from pathlib import Path
 import pytest
 
 from cobot_safety.model.cell import load_cell
-from cobot_safety.synthesis.design_space import all_configurations
-from cobot_safety.synthesis.evaluate import Evaluator
+from cobot_safety.synthesis.generation.design_space import all_configurations
+from cobot_safety.synthesis.storm.evaluate import Evaluator
 
 from .reference import ReferenceModel, decision_constants, needs_reference
 

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from cobot_safety.synthesis import scale, scale_report
 from cobot_safety.synthesis.__main__ import main
-from cobot_safety.synthesis.storm_mdp import ModelFigures, Spread
+from cobot_safety.synthesis.storm.mdp import ModelFigures, Spread
+from cobot_safety.synthesis.study import scale, scale_report
 
 REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
 needs_reference = pytest.mark.skipif(not (REFERENCE / "generated" / "01-mdp.pm").is_file(),
@@ -90,7 +90,7 @@ def test_reference_text_tells_factors_and_options_only() -> None:
 
 
 def test_the_project_description_is_the_increments_own() -> None:
-    from cobot_safety.synthesis import increments
+    from cobot_safety.synthesis.study import increments
 
     d = increments.describe(7)
     assert scale.describe_increment(7) == scale.Description(d.factors, d.mitigations + d.resumptions,

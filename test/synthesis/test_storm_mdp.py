@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from cobot_safety.synthesis import storm_mdp
-from cobot_safety.synthesis.storm import StormError
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.storm.engine import StormError
 
 TOY = """mdp
 module m

@@ -9,7 +9,8 @@ import pytest
 from cobot_safety.model import expr
 from cobot_safety.model.cell import load_cell
 from cobot_safety.paths import config_dir
-from cobot_safety.synthesis import storm_mdp, stress
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.study import stress
 
 CASE_STUDY = config_dir() / "workcell" / "risk-model.yaml"
 

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.design_space import all_configurations, describe
-from cobot_safety.synthesis.evaluate import Evaluator
+from cobot_safety.synthesis.generation.design_space import all_configurations, describe
+from cobot_safety.synthesis.storm.evaluate import Evaluator
 
 # (HRW, HS) -> (productivity, rounded risk); HC's options make no difference here
 TABLE6 = {

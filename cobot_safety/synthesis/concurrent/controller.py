@@ -13,13 +13,13 @@ current risk state still need (the paper's Eq. 2), then the activity.
 from __future__ import annotations
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, Factor, Option
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel, Factor, Option
 from cobot_safety.model.dependencies import ACT, INACT, RiskState
 from cobot_safety.synthesis.concurrent import plant
 from cobot_safety.synthesis.concurrent.formulas import disj, is_, with_options
-from cobot_safety.synthesis.writer import fmt
+from cobot_safety.synthesis.generation.writer import fmt
 
-NOT_END = f"!{names.CYCLE_END_FORMULA}"
+NOT_END = f"!{names.CYCLE_OVER_FORMULA}"
 SAFMOD = names.SAFETY_MODE
 
 
@@ -130,7 +130,7 @@ def controller(model: ConcurrentRiskModel) -> list[str]:
     lines.append("// end of the cycle: an accident manifests, or the cycle is finished")
     for f in model.factors:
         if f.mishap:
-            lines.append(f"[{names.FINAL}] {names.CYCLE_END_FORMULA} & {names.truth(f)} -> ({names.phase(f)}'=act);")
-    lines.append(f"[{names.FINAL}] {names.CYCLE_END_FORMULA} & !{names.CRITICAL} & {model.final} -> true;")
+            lines.append(f"[{names.SHUTDOWN}] {names.CYCLE_OVER_FORMULA} & {names.truth(f)} -> ({names.phase(f)}'=act);")
+    lines.append(f"[{names.SHUTDOWN}] {names.CYCLE_OVER_FORMULA} & !{names.CRITICAL} & {model.final} -> true;")
     lines.append("endmodule")
     return lines

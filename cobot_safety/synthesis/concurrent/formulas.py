@@ -12,9 +12,9 @@ the record and, as in the original tool, used by no command.
 from __future__ import annotations
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, Factor
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel, Factor
 from cobot_safety.model.risk import PHASES
-from cobot_safety.synthesis.writer import fmt
+from cobot_safety.synthesis.generation.writer import fmt
 
 
 def paren(text: str) -> str:
@@ -113,7 +113,7 @@ def formulas(model: ConcurrentRiskModel) -> list[str]:
     accident = [is_(f, "mis") for f in with_options(model)] or ["false"]
     lines.append(f"formula {names.MISHAP_FORMULA} = {disj(mishap)};")
     lines.append(f"formula {names.ACCIDENT_FORMULA} = {disj(accident)};")
-    lines.append(f"formula {names.CYCLE_END_FORMULA} = {names.MISHAP_FORMULA} | (!{names.CRITICAL} & {model.final});")
+    lines.append(f"formula {names.CYCLE_OVER_FORMULA} = {names.MISHAP_FORMULA} | (!{names.CRITICAL} & {model.final});")
     for f in model.factors:
         lines.append(f"formula {names.reward_guard(f)} = {names.phase(f)}!=inact & {names.phase(f)}!=mis;")
     return lines
@@ -128,7 +128,7 @@ def labels(model: ConcurrentRiskModel) -> list[str]:
         f'label "{names.ANY_OCCURRENCE}" = {names.OCCURRENCE};',
         f'label "{names.ANY_DETECTION}" = {names.DETECTION};',
         f'label "{names.ANY_CRITICAL}" = {names.CRITICAL};',
-        f'label "{names.CYCLE_END}" = {names.CYCLE_END_FORMULA};',
+        f'label "{names.CYCLE_OVER}" = {names.CYCLE_OVER_FORMULA};',
         f'label "{names.SAFE}" = !{names.CRITICAL} & !{names.MISHAP_FORMULA};',
         f'label "{names.MISHAP}" = {names.MISHAP_FORMULA};',
         f'label "{names.ACCIDENT}" = {names.ACCIDENT_FORMULA};',

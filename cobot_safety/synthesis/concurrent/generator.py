@@ -5,7 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, load_concurrent_risk
+from cobot_safety.model.concurrent.loader import load_concurrent_risk
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel
 from cobot_safety.synthesis.concurrent.controller import controller
 from cobot_safety.synthesis.concurrent.formulas import constants, formulas, labels
 from cobot_safety.synthesis.concurrent.modules import module

@@ -10,12 +10,12 @@ end of the cycle every agent switches off.
 from __future__ import annotations
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_process import Command, Module, Variable
-from cobot_safety.model.concurrent_risk import Actor, ConcurrentRiskModel
+from cobot_safety.model.concurrent.process import Command, Module, Variable
+from cobot_safety.model.concurrent.types import Actor, ConcurrentRiskModel
 from cobot_safety.synthesis.concurrent import plant
 from cobot_safety.synthesis.concurrent.formulas import with_options
 
-NOT_END = f"!{names.CYCLE_END_FORMULA}"
+NOT_END = f"!{names.CYCLE_OVER_FORMULA}"
 
 
 def declaration(v: Variable) -> str:
@@ -50,7 +50,7 @@ def switches(model: ConcurrentRiskModel, actor: Actor) -> list[str]:
                               for v, t in plant.resumption_moves(model, actor, o)]
     stop = model.start
     all_off = " & ".join(f"{names.activity_variable(a.module)}={stop}" for a in model.agents)
-    lines.append(f"[{names.FINAL}] {names.CYCLE_END_FORMULA} & !({all_off}) -> ({var}'={stop});")
+    lines.append(f"[{names.SHUTDOWN}] {names.CYCLE_OVER_FORMULA} & !({all_off}) -> ({var}'={stop});")
     return lines
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import itertools
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_risk import Actor, ConcurrentRiskModel, Factor, Option
+from cobot_safety.model.concurrent.types import Actor, ConcurrentRiskModel, Factor, Option
 
 Tuple = tuple[tuple[str, str], ...]  # (activity variable, activity) of every agent
 

@@ -8,12 +8,12 @@ caller passes the set of actions that have commands.
 from __future__ import annotations
 
 from cobot_safety.model import names
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, Factor, Option
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel, Factor, Option
 from cobot_safety.synthesis.concurrent import plant
 from cobot_safety.synthesis.concurrent.formulas import is_, with_options
-from cobot_safety.synthesis.writer import fmt
+from cobot_safety.synthesis.generation.writer import fmt
 
-NOT_END = f"!{names.CYCLE_END_FORMULA}"
+NOT_END = f"!{names.CYCLE_OVER_FORMULA}"
 
 
 def _option_actions(f: Factor, o: Option, have: set[str]) -> list[str]:

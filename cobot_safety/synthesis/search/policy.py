@@ -25,13 +25,13 @@ from cobot_safety import __version__ as tool_version
 from cobot_safety.controller.table import Decision, PolicyTable
 from cobot_safety.model import names
 from cobot_safety.model.cell import TOKEN_VARIABLE, TURN_VARIABLE, Cell
-from cobot_safety.synthesis.design_space import describe
-from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator
-from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+from cobot_safety.synthesis.generation.design_space import describe
+from cobot_safety.synthesis.generation.generator import Configuration, GeneratedModel, Generator
+from cobot_safety.synthesis.storm.engine import Built, build, check_all, parse_properties
 
 OBJECTIVES = {
     "mishap": (f'Pmin=? [ !"{names.SAFE}" U "{names.MISHAP}" ]', "min", "minimise the probability of a mishap before the cell is safe (Formula 3)"),
-    "finish": (f'Pmax=? [ F "{names.FINISHED}" ]', "max", "maximise the probability of finishing the cycle"),
+    "finish": (f'Pmax=? [ F "{names.TASKS_DONE}" ]', "max", "maximise the probability of finishing the cycle"),
 }
 TOLERANCE = 1e-9
 
@@ -74,7 +74,7 @@ def extract(cell: Cell, config: Configuration, constants: Mapping[str, float | i
     matrix = built.model.transition_matrix  # type: ignore[attr-defined]
     labeling = built.model.choice_labeling  # type: ignore[attr-defined]
     order = {action: rank for rank, action in enumerate(model.actions)}
-    at_turn = np.flatnonzero((turn == 0) & ~built.states_with(names.CYCLE_END))
+    at_turn = np.flatnonzero((turn == 0) & ~built.states_with(names.CYCLE_OVER))
 
     table = PolicyTable(tuple(monitored), tuple(phases), tuple(cell.risk.interface.controlled), encodings(cell), {}, {})
     origin: dict[tuple[int, ...], int] = {}

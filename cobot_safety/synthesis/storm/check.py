@@ -23,9 +23,9 @@ import numpy as np
 
 from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.design_space import describe, label
-from cobot_safety.synthesis.family import FamilyModel
-from cobot_safety.synthesis.generator import Configuration, Setting
+from cobot_safety.synthesis.generation.design_space import describe, label
+from cobot_safety.synthesis.generation.generator import Configuration, Setting
+from cobot_safety.synthesis.storm.family import FamilyModel
 
 _COMPARE: dict[str, Callable[[float, float], bool]] = {
     ">": operator.gt, ">=": operator.ge, "<": operator.lt, "<=": operator.le, "=": lambda a, b: abs(a - b) <= 1e-9,
@@ -93,7 +93,7 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
     """The requirements and the labels they need in the model."""
     mx, mn = ("max", "min") if setting == "mdp" else ("", "")
     labels: dict[str, str] = {}
-    done, end = names.FINISHED, names.CYCLE_END
+    done, end = names.TASKS_DONE, names.CYCLE_OVER
     reqs = [
         Requirement("final_reachable", "well-formedness", "the production cycle can finish", "EF final",
                     f'P{mx}=? [F "{done}"]', ">", 0.0),
@@ -113,10 +113,10 @@ def requirements(cell: Cell, setting: Setting, thresholds: Thresholds) -> tuple[
         labels[lab["mit"]] = f"{p}=mit"
         labels[lab["inact"]] = f"{p}=inact"
         # premises of the handling requirements: after a mishap the cycle is over, nothing is owed
-        labels[lab["handling"]] = f"{p}=act & !MISHAP"
-        labels[lab["mitigated"]] = f"{p}=mit & !MISHAP"
-        labels[lab["detect"]] = f"TURN_S & !MISHAP & {ce} & ({p}=inact | {p}=mit | {p}=res)"
-        labels[lab["respond"]] = f"TURN_S & !MISHAP & {ce} & {rce} & ({p}=inact | {p}=mit | {p}=res)"
+        labels[lab["handling"]] = f"{p}=act & !{names.MISHAP_FORMULA}"
+        labels[lab["mitigated"]] = f"{p}=mit & !{names.MISHAP_FORMULA}"
+        labels[lab["detect"]] = f"{names.CONTROLLER_TURN_FORMULA} & !{names.MISHAP_FORMULA} & {ce} & ({p}=inact | {p}=mit | {p}=res)"
+        labels[lab["respond"]] = f"{names.CONTROLLER_TURN_FORMULA} & !{names.MISHAP_FORMULA} & {ce} & {rce} & ({p}=inact | {p}=mit | {p}=res)"
         reqs += [
             Requirement(f"{n}_can_occur", "well-formedness", f"{n} can occur during a cycle", f"EF({n} & !final)",
                         f'P{mx}=? [F ("{lab["occ"]}" & !"{end}")]', ">", 0.0),

@@ -13,7 +13,7 @@ import sys
 import time
 from pathlib import Path
 
-from cobot_safety.synthesis.design_space import UsageError
+from cobot_safety.synthesis.generation.design_space import UsageError
 
 
 def add_to(sub: argparse._SubParsersAction) -> None:
@@ -29,7 +29,7 @@ def add_to(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis import scale, scale_report
+    from cobot_safety.synthesis.study import scale, scale_report
 
     source = scale.source_named(args.source, args.reference)
     numbers = scale.chosen_numbers(source, increments(args.increments))

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.generator import Configuration
+from cobot_safety.synthesis.generation.generator import Configuration
 
 
 class UsageError(ValueError):

@@ -16,8 +16,13 @@ from typing import Callable, Mapping, Sequence, TypeVar
 import numpy as np
 
 from cobot_safety.model.cell import CONTROLLER_ENABLE, Cell
-from cobot_safety.synthesis.generator import Configuration, GeneratedModel, Generator, Setting
-from cobot_safety.synthesis.storm import Built, build, check_all, parse_properties
+from cobot_safety.synthesis.generation.generator import (
+    Configuration,
+    GeneratedModel,
+    Generator,
+    Setting,
+)
+from cobot_safety.synthesis.storm.engine import Built, build, check_all, parse_properties
 
 T = TypeVar("T")
 R = TypeVar("R")

@@ -22,9 +22,9 @@ import numpy as np
 
 from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.design_space import describe
-from cobot_safety.synthesis.family import FamilyModel, map_chunks
-from cobot_safety.synthesis.generator import Configuration, Generator, Setting
+from cobot_safety.synthesis.generation.design_space import describe
+from cobot_safety.synthesis.generation.generator import Configuration, Generator, Setting
+from cobot_safety.synthesis.storm.family import FamilyModel, map_chunks
 
 _REWARD_MODEL = {"productivity": names.PROD, "nuisance": names.NUISANCE, "disruption": names.DISRUPTION, "effort": names.EFFORT}
 
@@ -36,10 +36,10 @@ def property_suite(cell: Cell, setting: Setting) -> dict[str, str]:
     for f in cell.factors:
         risk = names.risk(f.name)
         suite[risk] = f'R{{"{risk}"}}{q}=? [C<=T]'
-    suite["p_finish"] = f'P{q}=? [F "{names.FINISHED}"]'
+    suite["p_finish"] = f'P{q}=? [F "{names.TASKS_DONE}"]'
     # Formula (3): P_min [ !MISHAP W SAFE ] = 1 - P_max [ !SAFE U MISHAP ] (MISHAP implies !SAFE).
     suite["mishap_before_safe"] = f'P{q}=? [ !"{names.SAFE}" U "{names.MISHAP}" ]'
-    suite["early_deadlock"] = f'P{q}=? [ F ("deadlock" & !"{names.CYCLE_END}") ]'
+    suite["early_deadlock"] = f'P{q}=? [ F ("deadlock" & !"{names.CYCLE_OVER}") ]'
     return suite
 
 

@@ -1,141 +1,38 @@
-"""The risk model of a cell whose controller is generated in the multi-event-concurrent design.
+"""Loading a risk model in the multi-event-concurrent format and the process it names.
 
-The turn-based risk model (:mod:`cobot_safety.model.risk`) describes one
-choice per factor, made by decision constants, with the operator interface
-of the run-time controller.  The increments of the paper's Table 4 are
-studied as MDPs instead: every option is a nondeterministic choice, factors
-depend on each other (:mod:`cobot_safety.model.dependencies`), some factors
-are accidents in their own right (``mishap: true``), and detectors and
-options are shared among factors, so they are declared once and named.
+The checks that need the whole model (names in expressions, actions, clashes
+of generated names) are in :mod:`cobot_safety.model.concurrent.checks`; the
+loader runs them last, so that every model it returns has passed them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.model.code import Code, Origin, origin_of, parse_code
-from cobot_safety.model.concurrent_check import check_actions, check_distinct, check_names
-from cobot_safety.model.concurrent_process import (
-    ConcurrentProcess,
-    Variable,
-    load_concurrent_process,
-    value_code,
-    variable,
+from cobot_safety.model.code import origin_of, parse_code
+from cobot_safety.model.concurrent.checks import (
+    check_action_names_distinct,
+    check_actions,
+    check_names,
 )
-from cobot_safety.model.dependencies import (
-    Dependencies,
-    RiskState,
-    parse_dependencies,
-    parse_risk_states,
+from cobot_safety.model.concurrent.process import load_concurrent_process, value_code, variable
+from cobot_safety.model.concurrent.types import (
+    ACTOR_KINDS,
+    ActionWeights,
+    Actor,
+    ConcurrentRiskModel,
+    Detector,
+    Escalation,
+    Factor,
+    Option,
+    Ranked,
 )
+from cobot_safety.model.dependencies import RiskState, parse_dependencies, parse_risk_states
 from cobot_safety.model.extends import load_extending, named_items
-from cobot_safety.model.names import SAFETY_MODE, activity_variable
+from cobot_safety.model.names import REWARD_KINDS, SAFETY_MODE, activity_variable
 from cobot_safety.model.source import Src, resolve
 
 FORMAT = "cobot-concurrent-risk-model"
-REWARD_KINDS = ("disruption", "nuisance", "effort")
-ACTOR_KINDS = ("agent", "human")  # agents take part in activity switches, the human only has an activity
-
-
-@dataclass(frozen=True)
-class Ranked:
-    """An activity or safety mode with its rank: the risk reduction of switching from it to the
-    first (``off``, ``normal``), the first column of the risk gradient."""
-
-    name: str
-    rank: float
-    groups: tuple[str, ...] = ()
-    successors: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class Option:
-    """A mitigation or resumption option ("mode"); factors name it, several may share it."""
-
-    name: str
-    description: str
-    event: str | None  # the actors switch activity on this event; None: no activity switch
-    guard: Code | None  # resumptions: the condition for switching the safety function off
-    update: tuple[tuple[str, Code], ...]  # the safety function (switched on, or off for a resumption)
-    activity: str | None
-    safety_mode: str | None
-    rewards: dict[str, float]
-    origin: Origin
-
-
-@dataclass(frozen=True)
-class Detector:
-    name: str
-    guard: Code
-    description: str
-
-
-@dataclass(frozen=True)
-class Escalation:
-    actions: tuple[str, ...]  # the plant actions on which an unhandled occurrence becomes a mishap
-    probability: float
-
-
-@dataclass(frozen=True)
-class Factor:
-    name: str
-    description: str
-    relevant_in: tuple[str, ...]  # activities or activity groups
-    guard: Code  # the ground truth
-    detector: Detector | None
-    mitigations: tuple[Option, ...]
-    resumptions: tuple[Option, ...]
-    alleviations: tuple[Option, ...]  # options that soften an accident's consequences: only controller time so far
-    escalation: Escalation | None
-    severity: float
-    mishap: bool  # an accident: its activation itself ends the cycle
-    dependencies: Dependencies
-    resumption_risk_states: tuple[RiskState, ...]  # R(F); empty for accidents and factors without resumptions
-    origin: Origin
-
-
-@dataclass(frozen=True)
-class Actor:
-    module: str
-    kind: str
-    activities: tuple[str, ...]  # the activities it can be in ("validActs")
-
-
-@dataclass(frozen=True)
-class ActionWeights:
-    guard: Code | None
-    prod: Code
-    plant_time: Code
-    risk: dict[str, Code]  # by factor
-
-
-@dataclass(frozen=True)
-class ConcurrentRiskModel:
-    name: str
-    file: str
-    process: ConcurrentProcess
-    start: str
-    activities: tuple[Ranked, ...]
-    safety_modes: tuple[Ranked, ...]
-    predicates: dict[str, Code]
-    final: str
-    actors: tuple[Actor, ...]
-    controller_variables: tuple[Variable, ...]
-    reward_constants: dict[str, float]
-    actions: dict[str, ActionWeights]
-    factors: tuple[Factor, ...]  # in alphabetical order: the order of the generated declarations
-
-    def factor(self, name: str) -> Factor:
-        return next(f for f in self.factors if f.name == name)
-
-    def rank(self, value: str) -> float:
-        """The rank of an activity or a safety mode."""
-        return next(r.rank for r in (*self.activities, *self.safety_modes) if r.name == value)
-
-    @property
-    def agents(self) -> tuple[Actor, ...]:
-        return tuple(a for a in self.actors if a.kind == "agent")
 
 
 def _ranked(src: Src, what: str, with_graph: bool) -> tuple[Ranked, ...]:
@@ -293,5 +190,5 @@ def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
     escalations = {a.value: a for f in factor_srcs if f.has("escalation") and f["escalation"].has("actions")
                    for a in f["escalation"]["actions"].seq()}
     check_actions(model, escalations, dict(doc["actions"].items()))
-    check_distinct(model)
+    check_action_names_distinct(model)
     return model

@@ -1,4 +1,7 @@
-"""Every name a guard, update or weight of a concurrent model uses must exist.
+"""The checks of a whole concurrent model, run by its loader once every part is read.
+
+Every name a guard, update or weight uses must exist, named actions must be
+the process's, and generated action names must not clash.
 
 PRISM would reject an unknown name too, but against a generated line the
 engineer never wrote; this check names the model file, line and field.
@@ -6,25 +9,21 @@ engineer never wrote; this check names the model file, line and field.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from cobot_safety.model import names
 from cobot_safety.model.code import Code
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel
 from cobot_safety.model.risk import PHASES
 from cobot_safety.model.source import Src
-
-if TYPE_CHECKING:  # concurrent_risk runs these checks on loading, so it is imported for types only
-    from cobot_safety.model.concurrent_risk import ConcurrentRiskModel
 
 
 def known_names(model: ConcurrentRiskModel) -> set[str]:
     """Constants, variables and formulas of the generated model."""
-    known = set(model.process.constants) | set(model.process.variables) | set(model.process.formulas)
+    known = set(model.process.encodings) | set(model.process.variables) | set(model.process.formulas)
     known |= {a.name for a in model.activities} | {m.name for m in model.safety_modes} | set(PHASES)
     known |= {names.activity_variable(a.module) for a in model.actors} | {names.SAFETY_MODE}
     known |= {v.name for v in model.controller_variables} | set(model.reward_constants) | set(model.predicates)
     known |= {names.OCCURRENCE, names.DETECTION, names.CRITICAL, names.MISHAP_FORMULA, names.ACCIDENT_FORMULA,
-              names.CYCLE_END_FORMULA}
+              names.CYCLE_OVER_FORMULA}
     for f in model.factors:
         known |= {names.phase(f), names.detected(f), names.truth(f), names.mitigation_allowed(f), names.reward_guard(f)}
     return known
@@ -75,7 +74,7 @@ def check_actions(model: ConcurrentRiskModel, escalations: dict[str, Src], weigh
                 raise src.fail(f"an action of the process for the {what}: " + ", ".join(sorted(actions)), repr(action))
 
 
-def check_distinct(model: ConcurrentRiskModel) -> None:
+def check_action_names_distinct(model: ConcurrentRiskModel) -> None:
     """Generated action names must not clash: two options of one factor with the same event would
     share one activity switch, and a process action named like a controller step would synchronise
     with it.  (An option shared by two factors shares its action names on purpose.)"""

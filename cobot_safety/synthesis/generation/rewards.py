@@ -14,9 +14,9 @@ from __future__ import annotations
 from typing import Iterator
 
 from cobot_safety.model import names
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.risk import Factor, Option
-from cobot_safety.synthesis.writer import Writer, conj, fmt
+from cobot_safety.synthesis.generation.writer import Writer, conj, fmt
 
 
 def has_function_step(f: Factor, o: Option, resumption: bool) -> bool:
@@ -61,7 +61,7 @@ def _risk_and_productivity(w: Writer, cell: Cell) -> None:
                 factor = rw.mode_factors[mode][f.name]
                 if factor == 0:
                     continue
-                guard = f"!CYCLEEND & {_present(f)} & {SAFETY_MODE_VARIABLE}={mode}"
+                guard = f"!{names.CYCLE_OVER_FORMULA} & {_present(f)} & {names.SAFETY_MODE}={mode}"
                 w.reward(action, guard, f"{fmt(factor)} * {fmt(exposure)} * {fmt(f.mishap.severity)}")
         _end(w)
     w.comment("productivity of the process actions in the current safety mode")
@@ -70,7 +70,7 @@ def _risk_and_productivity(w: Writer, cell: Cell) -> None:
         if rw.levels[weights.prod] == 0:
             continue
         for mode in modes:
-            guard = conj("!CYCLEEND", f"{weights.prod_guard.text}" if weights.prod_guard else "", f"{SAFETY_MODE_VARIABLE}={mode}")
+            guard = conj(f"!{names.CYCLE_OVER_FORMULA}", f"{weights.prod_guard.text}" if weights.prod_guard else "", f"{names.SAFETY_MODE}={mode}")
             w.reward(action, guard, f"{fmt(rw.mode_factors[mode]['prod'])} * {weights.prod}")
     _end(w)
     w.comment("expected severity of mishaps")

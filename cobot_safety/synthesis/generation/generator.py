@@ -20,7 +20,7 @@ covers many configurations (their reachable parts are disjoint).
 
 Every name the model makes up (actions, formulas, decision constants, labels,
 reward structures) comes from :mod:`cobot_safety.model.names`, which the
-reward sections (:mod:`cobot_safety.synthesis.rewards`), evaluation, the
+reward sections (:mod:`cobot_safety.synthesis.generation.rewards`), evaluation, the
 checks and policy extraction use too.
 
 This module writes the model in order and holds what the sections share (the
@@ -39,18 +39,17 @@ from typing import Literal, Mapping, Sequence
 from cobot_safety.model import names
 from cobot_safety.model.cell import (
     CONTROLLER_ENABLE,
-    SAFETY_MODE_VARIABLE,
     TOKEN_VARIABLE,
     TURN_VARIABLE,
     Cell,
 )
 from cobot_safety.model.process import CONTROLLER_TURN, Branch, Command
 from cobot_safety.model.risk import PHASES
-from cobot_safety.synthesis.configuration import Configuration
-from cobot_safety.synthesis.constants_and_formulas import write_constants, write_formulas
-from cobot_safety.synthesis.controller_commands import write_controller
-from cobot_safety.synthesis.rewards import write_rewards
-from cobot_safety.synthesis.writer import Writer, assign, conj
+from cobot_safety.synthesis.generation.configuration import Configuration
+from cobot_safety.synthesis.generation.constants_and_formulas import write_constants, write_formulas
+from cobot_safety.synthesis.generation.controller_commands import write_controller
+from cobot_safety.synthesis.generation.rewards import write_rewards
+from cobot_safety.synthesis.generation.writer import Writer, assign, conj
 
 __all__ = ["Configuration", "GeneratedModel", "Generator", "Setting"]
 
@@ -146,7 +145,7 @@ class Generator:
             (TOKEN_VARIABLE, f"[0..{len(p.domains) - 1}]", "0"),
         ]
         decls += [(a.activity_variable, f"[{first}..{last}]", a.initial_activity) for a in p.actors.values()]
-        decls.append((SAFETY_MODE_VARIABLE, f"[{r.safety_modes[0]}..{r.safety_modes[-1]}]", r.safety_modes[0]))
+        decls.append((names.SAFETY_MODE, f"[{r.safety_modes[0]}..{r.safety_modes[-1]}]", r.safety_modes[0]))
         decls += [(f.phase, f"[{PHASES[0]}..{PHASES[-1]}]", PHASES[0]) for f in self.factors]
         decls += [(v.name, f"[{v.low}..{v.high}]", str(v.init)) for v in p.variables.values()]
         return decls
@@ -166,7 +165,7 @@ class Generator:
         w.line()
 
     def _process_command(self, w: Writer, command: Command) -> None:
-        prefix = "TURN_S" if command.turn == CONTROLLER_TURN else names.ok(command.turn)
+        prefix = names.CONTROLLER_TURN_FORMULA if command.turn == CONTROLLER_TURN else names.ok(command.turn)
         guard = conj(prefix, f"({command.guard.text})")
         branches = [self._branch(b) for b in command.branches]
         if len(command.branches) == 1 and command.branches[0].prob is None:
@@ -187,14 +186,15 @@ class Generator:
     def _labels(self, w: Writer, extra: Mapping[str, str]) -> None:
         """Labels for properties and for reading results per region of the state space."""
         w.comment("regions of the state space")
-        w.line(f'label "{names.MISHAP}" = MISHAP;')
-        w.line(f'label "{names.SAFE}" = !CE & !MISHAP;')
-        w.line('label "ANYOCC" = OCE; // some critical event occurred (ground truth)')
-        w.line('label "ANYREC" = RCE; // some critical event detected')
-        w.line('label "ANY" = CE;')
-        w.line(f'label "{names.CYCLE_END}" = CYCLEEND;')
-        w.line(f'label "{names.FINISHED}" = {self.risk.final}; // all tasks of the cycle done')
-        w.line(f'label "{names.HAZARD}" = RCE & !MISHAP; // the non-accident unsafe region')
+        mishap, critical = names.MISHAP_FORMULA, names.CRITICAL
+        w.line(f'label "{names.MISHAP}" = {mishap};')
+        w.line(f'label "{names.SAFE}" = !{critical} & !{mishap};')
+        w.line(f'label "{names.ANY_OCCURRENCE}" = {names.OCCURRENCE}; // some critical event occurred (ground truth)')
+        w.line(f'label "{names.ANY_DETECTION}" = {names.DETECTION}; // some critical event detected')
+        w.line(f'label "{names.ANY_CRITICAL}" = {critical};')
+        w.line(f'label "{names.CYCLE_OVER}" = {names.CYCLE_OVER_FORMULA};')
+        w.line(f'label "{names.TASKS_DONE}" = {self.risk.final}; // all tasks of the cycle done')
+        w.line(f'label "{names.HAZARD}" = {names.DETECTION} & !{mishap}; // the non-accident unsafe region')
         for f in self.factors:
             w.line(f'label "{f.name}" = {names.detected(f)};')
             w.line(f'label "{names.truth(f)}" = {names.truth(f)};')

@@ -70,7 +70,8 @@ class ConcurrentProcess:
     modules: tuple[Module, ...]
 
     @property
-    def constants(self) -> dict[str, int]:
+    def encodings(self) -> dict[str, int]:
+        """Each enumeration value with the integer that encodes it in the generated model."""
         return {v: i for values in self.enums.values() for i, v in enumerate(values)}
 
     @property

@@ -30,14 +30,15 @@ import numpy as np
 import stormpy
 from stormpy.developer.storage import BitVector
 
-from cobot_safety.synthesis.storm import StormError, builder_options, model_file, states_with
+from cobot_safety.model import names
+from cobot_safety.synthesis.storm.engine import StormError, builder_options, model_file, states_with
 
-ACCIDENT_FREE = 'Pmax=? [ !"SAFE" U ("ACCIDENT" & !"SAFE") ]'  # 1 - this = Pmin [!"ACCIDENT" W "SAFE"]
+ACCIDENT_FREE = f'Pmax=? [ !"{names.SAFE}" U ("{names.ACCIDENT}" & !"{names.SAFE}") ]'  # 1 - this = Pmin [!"ACCIDENT" W "SAFE"]
 FINISH = '"hFINAL_CUSTOM"'
 QUERIES = {  # the three optimisation queries of Table 4 (the authors' run script)
-    "a": f'multi(R{{"potential"}}max=? [ C ], Pmax=? [ F {FINISH} ])',
-    "b": f'multi(R{{"prod"}}max=? [ C ], Pmax=? [ F {FINISH} ])',
-    "c": 'multi(R{"effort"}max=? [ C ], R{"nuisance"}max=? [ C ])',
+    "a": f'multi(R{{"{names.POTENTIAL}"}}max=? [ C ], Pmax=? [ F {FINISH} ])',
+    "b": f'multi(R{{"{names.PROD}"}}max=? [ C ], Pmax=? [ F {FINISH} ])',
+    "c": f'multi(R{{"{names.EFFORT}"}}max=? [ C ], R{{"{names.NUISANCE}"}}max=? [ C ])',
 }
 EPS = 1e-9  # a choice is optimal when its value is within this of the state's
 PRECISION = 1e-4  # Storm's default precision of multi-objective queries (relative)
@@ -127,7 +128,7 @@ def _values(mdp: Mdp, model: object, formula: str, scheduler: bool = False) -> t
 def figures(mdp: Mdp, model: object | None = None) -> ModelFigures:
     """Size, |Xi|, mishap freedom over Xi and the finishing probabilities of ``model`` (default: the MDP)."""
     model = mdp.model if model is None else model
-    region = states_with(model, "ANYREC") & ~states_with(model, "MISHAP")
+    region = states_with(model, names.ANY_DETECTION) & ~states_with(model, names.MISHAP)
     freedom = 1.0 - _values(mdp, model, ACCIDENT_FREE)[0][region]
     spread = Spread(float(freedom.min()), float(freedom.mean()), float(freedom.max())) if region.any() else None
     init = int(next(iter(model.initial_states)))  # type: ignore[attr-defined]

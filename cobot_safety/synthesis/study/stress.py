@@ -150,8 +150,8 @@ def generate(risk_model: Path, workers: int, out: Path, controller: Path | None 
 
     from cobot_safety.model.cell import load_cell
     from cobot_safety.paths import config_dir
-    from cobot_safety.synthesis.design_space import parse_controller
-    from cobot_safety.synthesis.generator import Generator
+    from cobot_safety.synthesis.generation.design_space import parse_controller
+    from cobot_safety.synthesis.generation.generator import Generator
 
     cell = load_cell(member(risk_model, workers, out))
     table = json.loads((controller or config_dir() / "controllers" / "default.json").read_text())

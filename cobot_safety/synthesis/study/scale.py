@@ -27,7 +27,7 @@ curve, ``achieved`` what the policy gives, checked on its induced model.
 
 Every figure is computed here; nothing is copied from the paper.  Two
 sources: ``project`` (the default) generates the project's own increments
-(``cobot_safety.synthesis.increments``, from ``config/workcell/increments/NN/``);
+(``cobot_safety.synthesis.study.increments``, from ``config/workcell/increments/NN/``);
 ``reference`` reads the files the paper's author generated with YAP 0.7.1
 (``<checkout>/../shared/reference/hrc-increments/generated/NN-mdp.pm``),
 a comparison and an oracle, absent from a plain clone.
@@ -42,7 +42,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
-from cobot_safety.synthesis import increments, storm_mdp
+from cobot_safety.synthesis.storm import mdp as storm_mdp
+from cobot_safety.synthesis.study import increments
 
 NUMBERS = (1, 2, 3, 4, 5, 6, 7)
 QUERY_NAMES = {"a": "max-ASC", "b": "max-prod", "c": "opt-ASC"}

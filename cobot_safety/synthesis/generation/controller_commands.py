@@ -19,21 +19,20 @@ from typing import Sequence
 from cobot_safety.model import names
 from cobot_safety.model.cell import (
     CONTROLLER_ENABLE,
-    SAFETY_MODE_VARIABLE,
     TURN_VARIABLE,
     Cell,
     phase_in,
 )
 from cobot_safety.model.process import CONTROLLER_TURN
 from cobot_safety.model.risk import Factor, Option
-from cobot_safety.synthesis.gradient import (
+from cobot_safety.synthesis.generation.gradient import (
     fit_to_actor,
     mitigation_update,
     most_permissive,
     resumption_target,
 )
-from cobot_safety.synthesis.rewards import has_function_step
-from cobot_safety.synthesis.writer import Writer, assign, conj
+from cobot_safety.synthesis.generation.rewards import has_function_step
+from cobot_safety.synthesis.generation.writer import Writer, assign, conj
 
 GROUP_ACTIVE = ("act", "mit1", "mit2")
 GROUP_MITIGATED = ("mit", "res")
@@ -97,15 +96,15 @@ class _ControllerCommands:
     def scheduler(self) -> None:
         inactive = " & ".join(f"{f.phase}=inact" for f in self.factors)
         self.w.comment("turn scheduler: idle when nothing is detected and no factor is being handled")
-        self.ctl(names.IDLE, f"OK_S & !RCE & {inactive}", PASS_TOKEN)
-        self.ctl(names.IDLE, f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !CYCLEEND", PASS_TOKEN)
+        self.ctl(names.IDLE, f"{names.CONTROLLER_OK} & !{names.DETECTION} & {inactive}", PASS_TOKEN)
+        self.ctl(names.IDLE, f"{TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=0 & !{names.CYCLE_OVER_FORMULA}", PASS_TOKEN)
 
     def escalation(self) -> None:
         """Not a controller action: it happens at the turn of the domain the risk model names."""
         esc = self.risk.mishap_escalation
         self.w.comment("escalation of an unhandled critical event into a mishap")
         for f in self.factors:
-            guard = f"{names.turn(esc.turn)} & !CYCLEEND & {esc.guard.text} & ({names.detected(f)}|{names.truth(f)})"
+            guard = f"{names.turn(esc.turn)} & !{names.CYCLE_OVER_FORMULA} & {esc.guard.text} & ({names.detected(f)}|{names.truth(f)})"
             pr = names.mishap_probability(f)
             self.w.command(names.escalation(f), guard, f"{pr}:({f.phase}'=mis)&(turn'=sc) + (1-{pr}):(turn'=sc)")
 
@@ -113,7 +112,7 @@ class _ControllerCommands:
         self.w.comment("endangerments: detection of a critical event")
         for f in self.factors:
             for t in self.cell.tuples_for(f):
-                guard = conj("OK_S", "!" + phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), names.detected(f))
+                guard = conj(names.CONTROLLER_OK, "!" + phase_in(f, ("act", "mit1", "mit2", "mis")), self._tuple_guard(t), names.detected(f))
                 self.ctl(names.detection(f), guard, f"({f.phase}'=act)")
 
     # ---------------------------------------------------------- mitigation
@@ -125,8 +124,8 @@ class _ControllerCommands:
             for f in f_all:
                 for o in f.mitigations:
                     new = mitigation_update(grad_m, mode, o.target.safety_mode)
-                    upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "mit1")]
-                    guard = conj("OK_S", f"{f.phase}=act", _dp(f, names.MITIGATION, o), f"{SAFETY_MODE_VARIABLE}={mode}")
+                    upd = ([(names.SAFETY_MODE, new)] if new != mode else []) + [(f.phase, "mit1")]
+                    guard = conj(names.CONTROLLER_OK, f"{f.phase}=act", _dp(f, names.MITIGATION, o), f"{names.SAFETY_MODE}={mode}")
                     ctl(names.mode_switch(f, o), guard, assign(upd))
 
         w.comment("mitigation, step 2: switch the activities (Eq. 1)")
@@ -135,7 +134,7 @@ class _ControllerCommands:
             tuples = self.cell.tuples_for(f)
             if not any(o.event for o in f.mitigations):
                 for t in tuples:
-                    ctl(names.no_activity_switch(f, names.MITIGATION), conj("OK_S", f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
+                    ctl(names.no_activity_switch(f, names.MITIGATION), conj(names.CONTROLLER_OK, f"{f.phase}=mit1", self._tuple_guard(t)), f"({f.phase}'=mit2)")
                 continue
             for t in tuples:
                 for o in f.mitigations:
@@ -146,13 +145,13 @@ class _ControllerCommands:
                         new = mitigation_update(grad_a, current, o.target.activity, actor.valid_activities)
                         if new != current:
                             upd.append((actor.activity_variable, new))
-                    guard = conj("OK_S", f"{f.phase}=mit1", _dp(f, names.MITIGATION, o), self._tuple_guard(t))
+                    guard = conj(names.CONTROLLER_OK, f"{f.phase}=mit1", _dp(f, names.MITIGATION, o), self._tuple_guard(t))
                     ctl(names.activity_switch(f, o), guard, assign([*upd, (f.phase, "mit2")]))
 
         w.comment("mitigation, step 3: the safety function acts while the causal factor persists")
         for f in f_all:
             for o in f.mitigations:
-                base = conj("OK_S", f"{f.phase}=mit2", _dp(f, names.MITIGATION, o), f.causal_factor)
+                base = conj(names.CONTROLLER_OK, f"{f.phase}=mit2", _dp(f, names.MITIGATION, o), f.causal_factor)
                 action = names.safety_function(f, o)
                 if o.safety_function:
                     sf = _sf_predicate(o)
@@ -164,7 +163,7 @@ class _ControllerCommands:
         w.comment("mitigation, step 4: the causal factor is gone")
         for f in f_all:
             for o in f.mitigations:
-                guard = conj("OK_S", f"{f.phase}=mit2", _dp(f, names.MITIGATION, o), f"!({f.causal_factor})")
+                guard = conj(names.CONTROLLER_OK, f"{f.phase}=mit2", _dp(f, names.MITIGATION, o), f"!({f.causal_factor})")
                 ctl(names.mitigated(f), guard, f"({f.phase}'=mit)")
 
     # ---------------------------------------------------------- resumption
@@ -175,7 +174,7 @@ class _ControllerCommands:
             for o in f.resumptions:
                 if not has_function_step(f, o, resumption=True):
                     continue
-                guard = conj("OK_S", f"{f.phase}=mit", _dp(f, names.RESUMPTION, o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
+                guard = conj(names.CONTROLLER_OK, f"{f.phase}=mit", _dp(f, names.RESUMPTION, o), f"!({f.causal_factor})", "(" + " | ".join(active) + ")")
                 self.ctl(names.safety_function(f, o), guard, assign((v, c.text) for v, c in o.safety_function))
 
         # Step 3 is written before step 2: the guards of the two exclude each other for one
@@ -191,7 +190,7 @@ class _ControllerCommands:
         grad_a = self.risk.activity_gradient
         for f in self.factors:
             if not any(o.event for o in f.resumptions):
-                self.ctl(names.no_activity_switch(f, names.RESUMPTION), conj("OK_S", f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
+                self.ctl(names.no_activity_switch(f, names.RESUMPTION), conj(names.CONTROLLER_OK, f"{f.phase}=res"), f"{PASS_TOKEN}&({f.phase}'=inact)")
                 continue
             for rs in self._risk_states(f):
                 present = [g for g, grp in rs if grp != ("inact",)]
@@ -212,7 +211,7 @@ class _ControllerCommands:
                                 )
                             upd.append((actor.activity_variable, fitted))
                         guard = conj(
-                            "OK_S", f"{f.phase}=res", _dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!({f.causal_factor})",
+                            names.CONTROLLER_OK, f"{f.phase}=res", _dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!({f.causal_factor})",
                             *rs_guard, self._tuple_guard(t),
                         )
                         self.ctl(names.activity_switch(f, o), guard, assign(upd) + "&" + PASS_TOKEN + f"&({f.phase}'=inact)")
@@ -228,10 +227,10 @@ class _ControllerCommands:
                     for mode in self.risk.safety_modes:
                         own = o.target.safety_mode or mode
                         new = resumption_target(grad_m, own, self._constraints(present, "safety_mode"))
-                        upd = ([(SAFETY_MODE_VARIABLE, new)] if new != mode else []) + [(f.phase, "res")]
+                        upd = ([(names.SAFETY_MODE, new)] if new != mode else []) + [(f.phase, "res")]
                         guard = conj(
-                            "OK_S", f"{f.phase}=mit", _dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!{f.causal_factor}",
-                            *rs_guard, f"{SAFETY_MODE_VARIABLE}={mode}", _sf_predicate(o),
+                            names.CONTROLLER_OK, f"{f.phase}=mit", _dp(f, names.RESUMPTION, o), f"!{names.detected(f)}", f"!{f.causal_factor}",
+                            *rs_guard, f"{names.SAFETY_MODE}={mode}", _sf_predicate(o),
                         )
                         self.ctl(names.mode_switch(f, o), guard, assign(upd))
 
@@ -242,4 +241,4 @@ class _ControllerCommands:
         off = self.risk.shutdown_activity
         vars_ = [a.activity_variable for a in self.cell.controllable]
         all_off = " & ".join(f"{v}={off}" for v in vars_)
-        self.w.command(names.FINAL, f"CYCLEEND & !({all_off})", assign((v, off) for v in vars_))
+        self.w.command(names.SHUTDOWN, f"{names.CYCLE_OVER_FORMULA} & !({all_off})", assign((v, off) for v in vars_))

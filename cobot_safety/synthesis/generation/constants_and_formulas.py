@@ -16,14 +16,13 @@ from typing import Sequence
 from cobot_safety.model import names
 from cobot_safety.model.cell import (
     CONTROLLER_ENABLE,
-    SAFETY_MODE_VARIABLE,
     TURN_VARIABLE,
     Cell,
 )
 from cobot_safety.model.process import CONTROLLER_TURN
 from cobot_safety.model.risk import PHASES, RiskModel
-from cobot_safety.synthesis.configuration import Configuration
-from cobot_safety.synthesis.writer import Writer, conj, fmt
+from cobot_safety.synthesis.generation.configuration import Configuration
+from cobot_safety.synthesis.generation.writer import Writer, conj, fmt
 
 
 def write_constants(
@@ -90,24 +89,24 @@ def write_formulas(w: Writer, cell: Cell) -> None:
         w.line(f"formula {names.detected(f)} = {conj(*cell.detection_terms(f))};")
         w.line(f"formula {names.mitigation_allowed(f)} = {conj(*mce) or 'true'};")
         w.line(f"formula {names.truth(f)} = {conj(*cell.truth_terms(f))};")
-    w.line("formula OCE = " + " | ".join(names.truth(f) for f in factors) + ";")
-    w.line("formula RCE = " + " | ".join(names.detected(f) for f in factors) + ";")
-    w.line("formula CE = OCE | RCE;")
+    w.line(f"formula {names.OCCURRENCE} = " + " | ".join(names.truth(f) for f in factors) + ";")
+    w.line(f"formula {names.DETECTION} = " + " | ".join(names.detected(f) for f in factors) + ";")
+    w.line(f"formula {names.CRITICAL} = {names.OCCURRENCE} | {names.DETECTION};")
     mishap = " | ".join(f"{f.phase}=mis" for f in factors)
-    w.line(f"formula MISHAP = {mishap};")
-    w.line(f"formula ACCIDENT = {mishap};")
-    w.line(f"formula CYCLEEND = MISHAP | (!CE & {r.final});")
-    w.line(f"formula TURN_S = {TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=1;")
+    w.line(f"formula {names.MISHAP_FORMULA} = {mishap};")
+    w.line(f"formula {names.ACCIDENT_FORMULA} = {mishap};")
+    w.line(f"formula {names.CYCLE_OVER_FORMULA} = {names.MISHAP_FORMULA} | (!{names.CRITICAL} & {r.final});")
+    w.line(f"formula {names.CONTROLLER_TURN_FORMULA} = {TURN_VARIABLE}={CONTROLLER_TURN} & {CONTROLLER_ENABLE}=1;")
     for d in p.domains:
         w.line(f"formula {names.turn(d)} = {TURN_VARIABLE}={d};")
-    w.line("formula OK_S = TURN_S & !CYCLEEND;")
+    w.line(f"formula {names.CONTROLLER_OK} = {names.CONTROLLER_TURN_FORMULA} & !{names.CYCLE_OVER_FORMULA};")
     for d in p.domains:
-        w.line(f"formula {names.ok(d)} = {names.turn(d)} & !CYCLEEND;")
+        w.line(f"formula {names.ok(d)} = {names.turn(d)} & !{names.CYCLE_OVER_FORMULA};")
     w.comment("mishap probability of each factor in the current safety mode")
     for f in factors:
         chain = "0"
         for mode in reversed(r.safety_modes):
-            chain = f"({SAFETY_MODE_VARIABLE}={mode} ? {fmt(r.rewards.mode_factors[mode][f.name])} : {chain})"
+            chain = f"({names.SAFETY_MODE}={mode} ? {fmt(r.rewards.mode_factors[mode][f.name])} : {chain})"
         w.line(f"formula {names.mishap_probability(f)} = {chain} * {fmt(f.mishap.probability)};")
     for f in factors:
         w.line(f"formula {names.reward_guard(f)} = {f.phase}!=inact & {f.phase}!=mis;")

@@ -24,7 +24,7 @@ import numpy as np
 import stormpy
 import stormpy.pars
 
-from cobot_safety.synthesis.generator import GeneratedModel
+from cobot_safety.synthesis.generation.generator import GeneratedModel
 
 # Storm warns that the constant name T is also a keyword; the paper's models use
 # it anyway, and everything Storm rejects still surfaces as an exception.

@@ -41,11 +41,11 @@ from pymoo.core.problem import Problem
 
 from cobot_safety.model import names
 from cobot_safety.model.cell import Cell
-from cobot_safety.synthesis.check import Checker
-from cobot_safety.synthesis.design_space import all_configurations, describe, label
-from cobot_safety.synthesis.evaluate import property_suite
-from cobot_safety.synthesis.generator import Configuration, Generator, Setting
-from cobot_safety.synthesis.storm import Instantiator, build, check_all, parse_properties
+from cobot_safety.synthesis.generation.design_space import all_configurations, describe, label
+from cobot_safety.synthesis.generation.generator import Configuration, Generator, Setting
+from cobot_safety.synthesis.storm.check import Checker
+from cobot_safety.synthesis.storm.engine import Instantiator, build, check_all, parse_properties
+from cobot_safety.synthesis.storm.evaluate import property_suite
 
 
 @dataclass(frozen=True)

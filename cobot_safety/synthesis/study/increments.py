@@ -11,7 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, load_concurrent_risk
+from cobot_safety.model.concurrent.loader import load_concurrent_risk
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel
 from cobot_safety.paths import config_file
 from cobot_safety.synthesis.concurrent.generator import generate as generate_model
 

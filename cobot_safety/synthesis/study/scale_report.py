@@ -12,8 +12,8 @@ import os
 from pathlib import Path
 from typing import Sequence
 
-from cobot_safety.synthesis.scale import QUERY_NAMES, Row
-from cobot_safety.synthesis.storm_mdp import Spread
+from cobot_safety.synthesis.storm.mdp import Spread
+from cobot_safety.synthesis.study.scale import QUERY_NAMES, Row
 
 FILES = ("table4.csv", "table4.md", "table4.png")
 
