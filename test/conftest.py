@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import shutil
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
@@ -18,6 +19,22 @@ HELPERS = Path(__file__).resolve().parent / "integration" / "helpers"
 def cell() -> Cell:
     """The shipped work cell (config/workcell), loaded once for the whole session."""
     return load_cell(REPO / "config" / "workcell" / "risk-model.yaml")
+
+
+@pytest.fixture
+def broken(tmp_path: Path) -> Callable[[str, str, str], Path]:
+    """Copy the work cell's model files, replace one text in one of them, return the risk model's path."""
+
+    def make(file: str, old: str, new: str) -> Path:
+        for name in ("risk-model.yaml", "process.yaml"):
+            shutil.copy(REPO / "config" / "workcell" / name, tmp_path / name)
+        target = tmp_path / file
+        text = target.read_text()
+        assert old in text, f"test setup: {old!r} not in {file}"
+        target.write_text(text.replace(old, new, 1))
+        return tmp_path / "risk-model.yaml"
+
+    return make
 
 
 @pytest.fixture

@@ -12,11 +12,19 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Sequence
 
-from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import ModelError
-from cobot_safety.paths import ConfigNotFound, config_file
+from cobot_safety.paths import ConfigNotFound
+from cobot_safety.synthesis import export_cli
+from cobot_safety.synthesis.cli_options import (
+    add_controller_option,
+    add_model_options,
+    cell_of,
+    emit,
+    progress,
+)
 from cobot_safety.synthesis.generation.design_space import (
     UsageError,
     all_configurations,
@@ -30,21 +38,6 @@ from cobot_safety.synthesis.storm.engine import StormError
 from cobot_safety.synthesis.storm.family import available_cores
 from cobot_safety.synthesis.study import scale_cli
 
-DEFAULT_MODEL = ("workcell", "risk-model.yaml")
-TURN_BASED, CONCURRENT = "turn-based", "multi-event-concurrent"  # the controller designs export-prism writes
-
-
-def _progress(message: str) -> None:
-    print(message, file=sys.stderr, flush=True)
-
-
-def _cell(args: argparse.Namespace) -> Cell:
-    path = Path(args.model) if args.model else config_file(*DEFAULT_MODEL)
-    if not path.exists():
-        raise UsageError(f"--model: expected a risk model file, found no file at {path}")
-    cell = load_cell(path)
-    return cell
-
 
 def _configurations(cell: Cell, args: argparse.Namespace, default_all: bool = True) -> tuple[list[Configuration], bool]:
     """The configurations asked for, and whether the answer is a list."""
@@ -55,23 +48,19 @@ def _configurations(cell: Cell, args: argparse.Namespace, default_all: bool = Tr
     return [parse_controller(cell, args.controller)], False
 
 
-def _emit(data: Any) -> None:
-    sys.stdout.write(json.dumps(data, indent=2) + "\n")
-
-
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from cobot_safety.synthesis.storm.evaluate import Evaluator
 
-    cell = _cell(args)
+    cell = cell_of(args)
     constants = parse_constants(cell, args.const)
     configs, as_list = _configurations(cell, args)
     start = time.perf_counter()
-    _progress(f"evaluating {len(configs)} configuration(s) in the {args.setting} setting ...")
+    progress(f"evaluating {len(configs)} configuration(s) in the {args.setting} setting ...")
     figures = Evaluator(cell, args.setting, constants, jobs=args.jobs).evaluate(configs)
-    _progress(f"done in {time.perf_counter() - start:.2f} s")
+    progress(f"done in {time.perf_counter() - start:.2f} s")
     data = [f.to_json() for f in figures]
     if args.json:
-        _emit(data if as_list else data[0])
+        emit(data if as_list else data[0])
         return 0
     factor_names = [f.name for f in cell.factors]
     head = f"{'controller':58s} {'prod':>8s} {'risk':>8s} " + " ".join(f"{'risk_' + n:>9s}" for n in factor_names)
@@ -90,92 +79,40 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     from cobot_safety.synthesis.storm.check import Checker, Thresholds, render
 
-    cell = _cell(args)
+    cell = cell_of(args)
     constants = parse_constants(cell, args.const)
     configs, _ = _configurations(cell, args)
     thresholds = Thresholds(args.detect_steps, args.p_handle, args.p_resume, args.p_mishap_free, args.p_longrun_mishap)
-    _progress(f"checking {len(configs)} configuration(s) in the {args.setting} setting ...")
+    progress(f"checking {len(configs)} configuration(s) in the {args.setting} setting ...")
     reports = Checker(cell, args.setting, constants, thresholds).check(configs)
     if args.json:
-        _emit([r.to_json() for r in reports])
+        emit([r.to_json() for r in reports])
     else:
         shown = ", ".join(f"{k}={v}" for k, v in constants.items()) or "defaults"
         print(render(reports, f"well-formedness and correctness (paper Table 3), {args.setting} setting, constants: {shown}"))
     return 1 if args.strict and not all(r.passed for r in reports) else 0
 
 
-def _export_concurrent(args: argparse.Namespace) -> int:
-    """The multi-event-concurrent design: an MDP whose options are the scheduler's, so nothing to fix."""
-    import hashlib
-
-    from cobot_safety.model.concurrent.loader import load_concurrent_risk
-    from cobot_safety.synthesis.concurrent.generator import generate
-    from cobot_safety.synthesis.study.increments import NUMBERS
-    from cobot_safety.synthesis.study.increments import path as increment_path
-
-    for option, value in (("--controller", args.controller), ("--const", args.const)):
-        if value:
-            raise UsageError(f"{option}: the {CONCURRENT} design leaves every option to the MDP's scheduler; "
-                             f"expected no {option}, found {value!r}")
-    if args.setting != "mdp":
-        raise UsageError(f"--setting: the {CONCURRENT} design is an MDP; expected mdp, found {args.setting}")
-    path = Path(args.model) if args.model else increment_path(NUMBERS[-1])
-    if not path.exists():
-        raise UsageError(f"--model: expected a concurrent risk model file, found no file at {path}")
-    text = generate(load_concurrent_risk(path))
-    out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(out)
-    commands = sum(1 for line in text.splitlines() if line.startswith("[") and " -> " in line)
-    _emit({"written": str(out), "design": CONCURRENT, "setting": "mdp", "commands": commands,
-           "sha256": hashlib.sha256(text.encode()).hexdigest()})
-    return 0
-
-
-def cmd_export(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.generation.generator import Generator
-
-    if args.design == CONCURRENT:
-        return _export_concurrent(args)
-    cell = _cell(args)
-    constants = parse_constants(cell, args.const)
-    if args.controller is None and args.setting == "mdp":
-        raise UsageError("--controller: the MDP setting fixes the decision parameters; expected 'none' or KEY=OPTION,...")
-    config = parse_controller(cell, args.controller) if args.controller else None
-    generator = Generator(cell)
-    for warning in generator.warnings:
-        _progress(f"warning: {warning}")
-    model = generator.generate(args.setting, constants, configuration=config, open_parameters=args.setting == "dtmc")
-    out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(model.text)
-    tmp.replace(out)
-    _emit({"written": str(out), "setting": args.setting, "commands": model.commands, "sha256": model.sha256,
-           "open_constants": [line.split()[2].rstrip(";") for line in model.text.splitlines()
-                              if line.startswith("const ") and "=" not in line]})
-    return 0
-
-
 def cmd_pareto(args: argparse.Namespace) -> int:
-    from cobot_safety.synthesis.search.pareto import SearchSettings, search, write_outputs
+    from cobot_safety.synthesis.search.pareto import SearchSettings, search
+    from cobot_safety.synthesis.search.pareto_report import write_outputs
 
-    cell = _cell(args)
+    cell = cell_of(args)
     constants = parse_constants(cell, args.const)
     settings = SearchSettings(args.population, args.generations, args.seed, args.max_risk, args.max_nuisance)
-    _progress(f"NSGA-II over {', '.join(n for n in cell.process.parameters if n not in constants)} "
-              f"(population {settings.population}, {settings.generations} generations, seed {settings.seed})")
-    result = search(cell, args.setting, constants, settings, progress=_progress)
+    progress(f"NSGA-II over {', '.join(n for n in cell.process.parameters if n not in constants)} "
+             f"(population {settings.population}, {settings.generations} generations, seed {settings.seed})")
+    result = search(cell, args.setting, constants, settings, progress=progress)
     for item in result.infeasible:
-        _progress(f"infeasible: {item.label}: {item.reason}")
+        progress(f"infeasible: {item.label}: {item.reason}")
     if not result.front:
-        _progress("error: no configuration satisfies the hard constraints; nothing was relaxed")
-        _emit({"feasible": 0, "infeasible": [i.__dict__ for i in result.infeasible]})
+        progress("error: no configuration satisfies the hard constraints; nothing was relaxed")
+        emit({"feasible": 0, "infeasible": [i.__dict__ for i in result.infeasible]})
         return 1
     paths = write_outputs(result, Path(args.out))
     chosen = result.chosen
-    _emit({"feasible_points": result.candidates, "front": len(result.front), "infeasible": len(result.infeasible),
-           "chosen": chosen.__dict__ if chosen else None, "files": {k: str(v) for k, v in paths.items()}})
+    emit({"feasible_points": result.candidates, "front": len(result.front), "infeasible": len(result.infeasible),
+          "chosen": chosen.to_json() if chosen else None, "files": {k: str(v) for k, v in paths.items()}})
     return 0
 
 
@@ -183,7 +120,7 @@ def cmd_policy(args: argparse.Namespace) -> int:
     from cobot_safety.synthesis.search.policy import extract
     from cobot_safety.synthesis.storm.evaluate import Evaluator
 
-    cell = _cell(args)
+    cell = cell_of(args)
     constants = parse_constants(cell, args.const)
     if args.chosen:
         if args.controller:
@@ -201,14 +138,14 @@ def cmd_policy(args: argparse.Namespace) -> int:
         config = parse_controller(cell, args.controller)
     else:
         raise UsageError("expected --chosen FILE or --controller KEY=OPTION,...")
-    _progress(f"verifying {label(cell, config)} ...")
+    progress(f"verifying {label(cell, config)} ...")
     figures = {setting: Evaluator(cell, setting, constants).evaluate([config])[0].to_json() for setting in ("mdp", "dtmc")}
-    _progress("extracting the controller from an optimal scheduler ...")
+    progress("extracting the controller from an optimal scheduler ...")
     extraction = extract(cell, config, constants, args.objective, figures)
     out = Path(args.out)
     extraction.table.write(out)
-    _emit({"written": str(out), "entries": len(extraction.table.entries), "configuration": extraction.table.meta["configuration"],
-           "model_sha256": extraction.model.sha256, "scheduler": extraction.table.meta["scheduler"]})
+    emit({"written": str(out), "entries": len(extraction.table.entries), "configuration": extraction.table.meta["configuration"],
+          "model_sha256": extraction.model.sha256, "scheduler": extraction.table.meta["scheduler"]})
     return 0
 
 
@@ -216,27 +153,16 @@ def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="python -m cobot_safety.synthesis", description=__doc__.splitlines()[0])
     sub = top.add_subparsers(dest="command", required=True)
 
-    def common(p: argparse.ArgumentParser, setting: str = "mdp") -> None:
-        p.add_argument("--model", help="risk model file (default: the work cell in config/)")
-        p.add_argument("--setting", choices=("mdp", "dtmc"), default=setting)
-        p.add_argument("--const", help="NAME=VALUE,... for model constants and design parameters")
-
-    def controller(p: argparse.ArgumentParser, with_all: bool = True) -> None:
-        group = p.add_mutually_exclusive_group()
-        group.add_argument("--controller", help="'none' or KEY=OPTION,... e.g. HC=HCSrmstIdleVis,HCres=HCres2,HRW=HRWmit2,HS=ssmon")
-        if with_all:
-            group.add_argument("--all", action="store_true", help="no controller and every combination of options (default)")
-
     p = sub.add_parser("evaluate", help="figures of configurations (Table 6, Formula 3)")
-    common(p)
-    controller(p)
+    add_model_options(p)
+    add_controller_option(p)
     p.add_argument("--jobs", type=int, default=available_cores(), help="processes to split the configurations over (default: the cores)")
     p.add_argument("--json", action="store_true", help="JSON on stdout")
     p.set_defaults(run=cmd_evaluate)
 
     p = sub.add_parser("check", help="well-formedness and correctness report (Table 3)")
-    common(p)
-    controller(p)
+    add_model_options(p)
+    add_controller_option(p)
     p.add_argument("--json", action="store_true")
     p.add_argument("--strict", action="store_true", help="exit 1 when a requirement is violated")
     p.add_argument("--detect-steps", type=int, default=4)
@@ -246,17 +172,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--p-longrun-mishap", type=float, default=0.1)
     p.set_defaults(run=cmd_check)
 
-    p = sub.add_parser("export-prism", help="write the PRISM-language model")
-    common(p)
-    controller(p, with_all=False)
-    p.add_argument("--design", choices=(TURN_BASED, CONCURRENT), default=TURN_BASED,
-                   help=f"controller design (default {TURN_BASED}); {CONCURRENT} reads a concurrent risk model "
-                        "(default: the last Table 4 increment) and leaves the options to the MDP's scheduler")
-    p.add_argument("--out", required=True)
-    p.set_defaults(run=cmd_export)
+    export_cli.add_to(sub)
 
     p = sub.add_parser("pareto", help="NSGA-II search of Formula (6), Pareto front")
-    common(p, setting="dtmc")
+    add_model_options(p, setting="dtmc")
     p.add_argument("--population", type=int, default=24)
     p.add_argument("--generations", type=int, default=12)
     p.add_argument("--seed", type=int, default=1)

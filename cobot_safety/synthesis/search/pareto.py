@@ -18,7 +18,8 @@ feasible, it says so.
 For each feasible configuration, NSGA-II (pymoo) searches the open design
 parameters (the alarm intensities) for the three objectives
 
-* productivity: R_prod / (R_disruption + R_effort), maximised,
+* efficiency: R_prod / (R_disruption + R_effort), maximised (the outputs
+  call it "productivity", as the paper's Formula 6 does; it is not R_prod),
 * nuisance: R_nuisance, minimised,
 * risk: sum of s_f * R_risk_f, minimised,
 
@@ -29,11 +30,8 @@ rebuild.  The union of all candidates gives the Pareto front.
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
@@ -62,7 +60,7 @@ class Candidate:
     controller: dict[str, str]
     label: str
     parameters: dict[str, float]
-    productivity: float  # the ratio of Formula (6)
+    efficiency: float  # R_prod / (R_disruption + R_effort), the first objective of Formula (6)
     nuisance: float
     risk: float
     prod: float
@@ -72,7 +70,11 @@ class Candidate:
 
     def objectives(self) -> np.ndarray:
         """As minimisation objectives."""
-        return np.array([-self.productivity, self.nuisance, self.risk])
+        return np.array([-self.efficiency, self.nuisance, self.risk])
+
+    def to_json(self) -> dict[str, object]:
+        """The candidate as the outputs write it: the efficiency under its documented key, "productivity"."""
+        return {("productivity" if k == "efficiency" else k): v for k, v in asdict(self).items()}
 
 
 @dataclass
@@ -124,13 +126,13 @@ def _candidate(cell: Cell, config: Configuration, point: Mapping[str, float], v:
     ratio = v["productivity"] / cost if cost > 0 else math.inf
     return Candidate(
         controller=describe(cell, config) or {}, label=label(cell, config), parameters=dict(point),
-        productivity=ratio, nuisance=v["nuisance"], risk=sum(scaling[k] * x for k, x in factors.items()),
+        efficiency=ratio, nuisance=v["nuisance"], risk=sum(scaling[k] * x for k, x in factors.items()),
         prod=v["productivity"], disruption=v["disruption"], effort=v["effort"], risk_factors=factors,
     )
 
 
 def non_dominated(candidates: Sequence[Candidate]) -> list[Candidate]:
-    """The Pareto-optimal candidates (minimising the objectives, productivity negated)."""
+    """The Pareto-optimal candidates (minimising the objectives, efficiency negated)."""
     if not candidates:
         return []
     from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
@@ -239,80 +241,3 @@ def search(
     front = non_dominated(candidates)
     return SearchResult(setting, dict(constants), settings, open_params, front, len(candidates), infeasible,
                         choose(front), CHOICE_RULE)
-
-
-# ---------------------------------------------------------------- output
-def _row(c: Candidate) -> dict[str, object]:
-    row: dict[str, object] = {"controller": c.label}
-    row.update(c.parameters)
-    row.update(productivity=c.productivity, nuisance=c.nuisance, risk=c.risk, prod=c.prod,
-               disruption=c.disruption, effort=c.effort)
-    row.update({names.risk(k): v for k, v in c.risk_factors.items()})
-    return row
-
-
-def write_outputs(result: SearchResult, out: Path) -> dict[str, Path]:
-    """pareto.csv, pareto.json, pareto.png and chosen.json in ``out`` (written to temporary names first)."""
-    out.mkdir(parents=True, exist_ok=True)
-    paths = {"csv": out / "pareto.csv", "json": out / "pareto.json", "png": out / "pareto.png", "chosen": out / "chosen.json"}
-    rows = [_row(c) for c in result.front]
-    tmp_csv = paths["csv"].with_suffix(".csv.tmp")
-    with tmp_csv.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(rows[0]) if rows else ["controller"])
-        writer.writeheader()
-        writer.writerows(rows)
-    document = {
-        "setting": result.setting,
-        "constants": result.constants,
-        "search": {**asdict(result.settings), "algorithm": "NSGA-II (pymoo)", "parameters": result.parameters,
-                   "candidates_evaluated": result.candidates},
-        "objectives": {"productivity": "max R_prod/(R_disruption+R_effort) [C<=T]", "nuisance": "min R_nuisance [C<=T]",
-                       "risk": "min sum_f s_f R_risk_f [C<=T]"},
-        "hard_constraints": HARD_CONSTRAINTS,
-        "front": [asdict(c) for c in result.front],
-        "infeasible": [asdict(i) for i in result.infeasible],
-        "chosen": asdict(result.chosen) if result.chosen else None,
-        "choice_rule": result.choice_rule,
-    }
-    tmp_json = paths["json"].with_suffix(".json.tmp")
-    tmp_json.write_text(json.dumps(document, indent=2) + "\n")
-    tmp_png = paths["png"].with_suffix(".tmp.png")
-    plot_front(result, tmp_png)
-    tmp_chosen = paths["chosen"].with_suffix(".json.tmp")
-    chosen = {"chosen": document["chosen"], "choice_rule": result.choice_rule, "setting": result.setting,
-              "constants": result.constants}
-    tmp_chosen.write_text(json.dumps(chosen, indent=2) + "\n")
-    for tmp, final in ((tmp_csv, paths["csv"]), (tmp_json, paths["json"]), (tmp_png, paths["png"]), (tmp_chosen, paths["chosen"])):
-        tmp.replace(final)
-    return paths
-
-
-def plot_front(result: SearchResult, path: Path) -> None:
-    """Two projections of the 3D front, as in the paper's Fig. 18."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=(12, 6.5))
-    labels = sorted({c.label for c in result.front})
-    cmap = plt.get_cmap("tab20", max(len(labels), 1))
-    for i, name in enumerate(labels):
-        pts = [c for c in result.front if c.label == name]
-        short = name.replace("HC=", "").replace("HCres=", "").replace("HRW=", "").replace("HS=", "")
-        axes[0].scatter([c.risk for c in pts], [c.productivity for c in pts], s=18, color=cmap(i), label=short)
-        axes[1].scatter([c.nuisance for c in pts], [c.productivity for c in pts], s=18, color=cmap(i))
-    if result.chosen:
-        axes[0].scatter([result.chosen.risk], [result.chosen.productivity], s=120, facecolors="none", edgecolors="black", label="chosen")
-        axes[1].scatter([result.chosen.nuisance], [result.chosen.productivity], s=120, facecolors="none", edgecolors="black")
-    axes[0].set_xlabel("risk")
-    axes[1].set_xlabel("nuisance")
-    for ax in axes:
-        ax.set_ylabel("productivity / (disruption + effort)")
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"Pareto front ({result.setting}, T={result.constants.get('T', 'default')}, {len(result.front)} points)")
-    if labels:
-        fig.legend(loc="lower center", ncol=3, fontsize=7)
-        fig.subplots_adjust(bottom=0.36)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
