@@ -1,4 +1,4 @@
-"""One of the two places that talk to Storm (through stormpy); storm_mdp.py is the other, for MDPs without decision constants.
+"""One of the two places that talk to Storm (through stormpy); mdp.py beside it is the other, for MDPs without decision constants.
 
 Everything numeric the tool chain reports comes from here: Storm builds the
 sparse model from the generated PRISM text and checks PCTL properties on it.

@@ -47,7 +47,7 @@ from cobot_safety.synthesis.study import increments
 
 NUMBERS = (1, 2, 3, 4, 5, 6, 7)
 QUERY_NAMES = {"a": "max-ASC", "b": "max-prod", "c": "opt-ASC"}
-REFERENCE = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "hrc-increments"
+REFERENCE = Path(__file__).resolve().parents[3].parent / "shared" / "reference" / "hrc-increments"
 
 
 class SourceUnavailable(ValueError):
