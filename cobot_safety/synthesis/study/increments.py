@@ -12,7 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cobot_safety.config.folder import ConfigFolder
-from cobot_safety.model.concurrent_risk import ConcurrentRiskModel, load_concurrent_risk
+from cobot_safety.model.concurrent.loader import load_concurrent_risk
+from cobot_safety.model.concurrent.types import ConcurrentRiskModel
 from cobot_safety.synthesis.concurrent.generator import generate as generate_model
 
 NUMBERS = (1, 2, 3, 4, 5, 6, 7)

@@ -1,4 +1,4 @@
-"""One of the two places that talk to Storm (through stormpy); storm_mdp.py is the other, for MDPs without decision constants.
+"""One of the two places that talk to Storm (through stormpy); mdp.py beside it is the other, for MDPs without decision constants.
 
 Everything numeric the tool chain reports comes from here: Storm builds the
 sparse model from the generated PRISM text and checks PCTL properties on it.
@@ -24,7 +24,7 @@ import numpy as np
 import stormpy
 import stormpy.pars
 
-from cobot_safety.synthesis.generator import GeneratedModel
+from cobot_safety.synthesis.generation.generator import GeneratedModel
 
 # Storm warns that the constant name T is also a keyword; the paper's models use
 # it anyway, and everything Storm rejects still surfaces as an exception.
