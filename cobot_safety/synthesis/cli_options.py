@@ -16,6 +16,7 @@ from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.model.cell import Cell, load_cell
 from cobot_safety.synthesis.generation.design_space import UsageError
 
+
 def progress(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 

@@ -9,7 +9,6 @@ import pytest
 from cobot_safety.config.location import config_dir
 from cobot_safety.model import expr
 from cobot_safety.model.cell import load_cell
-from cobot_safety.config.location import config_dir
 from cobot_safety.synthesis.storm import mdp as storm_mdp
 from cobot_safety.synthesis.study import stress
 
