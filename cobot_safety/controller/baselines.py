@@ -13,8 +13,9 @@ from collections.abc import Mapping
 
 from cobot_safety.controller.policy import Response
 from cobot_safety.encodings import FactorPhase, SafetyMode
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.expr import evaluate
+from cobot_safety.model.names import SAFETY_MODE
 
 
 class _Baseline:
@@ -62,11 +63,11 @@ class AlwaysStop(_Baseline):
         env = {**self.cell.process.enum_values, **observed}
         predicates = self.cell.risk.interface.sensor_predicates
         tripped = {f.phase for f in self.cell.factors if bool(evaluate(predicates[f.causal_factor].tree, env))}
-        stopped = observed.get(SAFETY_MODE_VARIABLE) == SafetyMode.STOPPED
+        stopped = observed.get(SAFETY_MODE) == SafetyMode.STOPPED
         if tripped and self._failsafe is None:
             self._failsafe = "a sensor tripped"
             response.events.append("protective stop: a sensor tripped")
-            response.commands.append((SAFETY_MODE_VARIABLE, int(SafetyMode.STOPPED)))
+            response.commands.append((SAFETY_MODE, int(SafetyMode.STOPPED)))
             for phase in tripped:
                 self._phases[phase] = int(FactorPhase.ACT)
         elif self._failsafe is not None and stopped:
@@ -76,6 +77,6 @@ class AlwaysStop(_Baseline):
         if self._failsafe is not None and reset and not tripped and not lost:
             self._failsafe = None
             response.events.append("reset: the cell is clear")
-            response.commands.append((SAFETY_MODE_VARIABLE, int(SafetyMode.NORMAL)))
+            response.commands.append((SAFETY_MODE, int(SafetyMode.NORMAL)))
             self._phases = {p: int(FactorPhase.INACT) for p in self._phases}
         self._view = observed

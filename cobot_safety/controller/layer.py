@@ -19,7 +19,8 @@ from cobot_safety.controller.policy import Policy, Response
 from cobot_safety.controller.supervisor import FailSafeSupervisor, sensor_variables
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.controller.watchdog import SensorWatchdog
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
+from cobot_safety.model.names import SAFETY_MODE
 
 NONE = "none"
 ALWAYS_STOP = "always-stop"
@@ -93,4 +94,4 @@ class SafetyLayer:
 
     @property
     def safety_mode(self) -> int:
-        return int(self.policy.view.get(SAFETY_MODE_VARIABLE, 0))
+        return int(self.policy.view.get(SAFETY_MODE, 0))

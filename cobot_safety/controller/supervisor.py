@@ -35,8 +35,9 @@ from cobot_safety.controller.policy import Response
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.encodings import FactorPhase, SafetyMode
 from cobot_safety.interface.convert import model_initial
-from cobot_safety.model.cell import SAFETY_MODE_VARIABLE, Cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.model.expr import evaluate
+from cobot_safety.model.names import SAFETY_MODE
 
 TOLERANCE_S = 1e-9  # settling for exactly settle_time is still settling
 
@@ -153,7 +154,7 @@ class FailSafeSupervisor:
         self._failsafe = why
         self._view = observed
         response.events.append(f"protective stop: {why}")
-        response.commands.append((SAFETY_MODE_VARIABLE, int(SafetyMode.STOPPED)))
+        response.commands.append((SAFETY_MODE, int(SafetyMode.STOPPED)))
 
     def _devices_moving(self, observed: Mapping[str, int]) -> bool:
         """Only the devices' reports differ from the last known observation; the sensors read the same."""

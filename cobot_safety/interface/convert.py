@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from cobot_safety.interface.bindings import Binding
 from cobot_safety.model.cell import Cell
-from cobot_safety.model.names import SAFETY_MODE as SAFETY_MODE_VARIABLE
+from cobot_safety.model.names import SAFETY_MODE
 
 
 @dataclass(frozen=True)
@@ -50,7 +50,7 @@ def commands_to_messages(bindings: Mapping[str, Binding], commands: Iterable[tup
 def model_initial(cell: Cell) -> dict[str, int]:
     """The initial value of every state variable the model declares (the controller's start view)."""
     values = cell.variable_values()
-    initial: dict[str, int] = {SAFETY_MODE_VARIABLE: 0}
+    initial: dict[str, int] = {SAFETY_MODE: 0}
     for actor in cell.process.actors.values():
         initial[actor.activity_variable] = values[actor.activity_variable].index(actor.initial_activity)
     for var in cell.process.variables.values():

@@ -22,7 +22,7 @@ from cobot_safety.encodings import Activity, Region, WorkpieceAction, WorkpieceP
 from cobot_safety.interface.topics import Channel
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.expr import evaluate
-from cobot_safety.model.names import SAFETY_MODE as SAFETY_MODE_VARIABLE
+from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.model.process import Command
 from cobot_safety.model.source import load_yaml
 from cobot_twin.core.config.cell import CellConfig
@@ -167,12 +167,12 @@ class ProcessController:
         if u.welder_activity is not None:
             values[self.welder_var] = int(u.welder_activity)
         if u.safety_mode is not None:
-            values[SAFETY_MODE_VARIABLE] = int(u.safety_mode)
+            values[SAFETY_MODE] = int(u.safety_mode)
         for region, entered in u.robot_region:
             values[self.location_var] = int(region) if entered else int(Region.IN_CELL)
         for place, action in u.workpieces:
             values = _parts(values, place, action)
-        robot_changed = any(values.get(k) != before.get(k) for k in (self.robot_var, SAFETY_MODE_VARIABLE))
+        robot_changed = any(values.get(k) != before.get(k) for k in (self.robot_var, SAFETY_MODE))
         standstill = 0.0 if u.robot_moving else s.standstill + dt
         switched_on, now = s.switched_on, s.time + dt
         if (not switched_on and self.skills.switch_on is not None and values.get(self.welder_var) == int(Activity.OFF)
