@@ -4,29 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 from cobot_safety.controller.baselines import AlwaysStop, NoController
 from cobot_safety.controller.core import Controller, Move, Outcome
 from cobot_safety.controller.layer import ALWAYS_STOP, NONE, load_policy
 from cobot_safety.controller.supervisor import FailSafeSupervisor
-from cobot_safety.controller.table import PolicyTable
 from cobot_safety.controller.watchdog import SensorWatchdog
 from cobot_safety.interface.convert import model_initial
-from cobot_safety.model.cell import load_cell
-
-CONFIG = Path(__file__).resolve().parents[2] / "config"
-DEFAULT = CONFIG / "controllers" / "default.json"
-
-
-@pytest.fixture(scope="module")
-def cell():
-    return load_cell(CONFIG / "workcell" / "risk-model.yaml")
-
-
-@pytest.fixture(scope="module")
-def table():
-    return PolicyTable.load(DEFAULT)
 
 
 def idle(cell, table) -> dict[str, int]:
@@ -69,9 +52,9 @@ def test_the_watchdog_counts_from_the_first_time_it_hears_of() -> None:
     assert dog.check(10.7).events == ("sensor b reports again",) and dog.lost == {"a"}
 
 
-def test_the_controller_choice_is_read_once_into_a_policy(cell) -> None:
-    assert isinstance(load_policy(NONE, DEFAULT, cell, 0.3).policy, NoController)
-    assert isinstance(load_policy(ALWAYS_STOP, DEFAULT, cell, 0.3).policy, AlwaysStop)
-    chosen = load_policy(None, DEFAULT, cell, 0.3)
+def test_the_controller_choice_is_read_once_into_a_policy(cell, shipped_table: Path) -> None:
+    assert isinstance(load_policy(NONE, shipped_table, cell, 0.3).policy, NoController)
+    assert isinstance(load_policy(ALWAYS_STOP, shipped_table, cell, 0.3).policy, AlwaysStop)
+    chosen = load_policy(None, shipped_table, cell, 0.3)
     assert isinstance(chosen.policy, FailSafeSupervisor) and chosen.policy.settle_time == 0.3
-    assert chosen.description == str(DEFAULT) and chosen.table is not None and len(chosen.sha256 or "") == 64
+    assert chosen.description == str(shipped_table) and chosen.table is not None and len(chosen.sha256 or "") == 64

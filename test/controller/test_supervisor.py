@@ -2,31 +2,16 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import pytest
-
 from cobot_safety.controller.baselines import AlwaysStop, NoController
 from cobot_safety.controller.core import Controller, Unknown
 from cobot_safety.controller.layer import Arrivals, SafetyLayer
 from cobot_safety.controller.policy import Response
 from cobot_safety.controller.supervisor import FailSafeSupervisor
-from cobot_safety.controller.table import PolicyTable
 from cobot_safety.interface.convert import model_initial
-from cobot_safety.model.cell import load_cell
 
-CONFIG = Path(__file__).resolve().parents[2] / "config"
 SENSORS = ["lgtBar", "rngDet"]
 
 
-@pytest.fixture(scope="module")
-def cell():
-    return load_cell(CONFIG / "workcell" / "risk-model.yaml")
-
-
-@pytest.fixture(scope="module")
-def table():
-    return PolicyTable.load(CONFIG / "controllers" / "default.json")
 
 
 def v(table, **names) -> list[tuple[str, int]]:
