@@ -53,11 +53,7 @@ def campaign_path(name_or_file: str, folder: Path) -> Path:
 def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | None = None) -> Campaign:
     """Load and check a campaign file; ``scenario_waits`` are the named waits of its scenario, in order."""
     doc = load_yaml(path)
-    doc.only("format", "version", "name", "description", "scenario", "vector", "situations")
-    if doc["format"].value != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].value != 1:
-        raise doc["version"].fail("1")
+    doc.header(FORMAT, "name", "description", "scenario", "vector", "situations")
     items = _items(doc["scenario"])
     scenarios, weights = _scenarios(doc["scenario"], items)
     if scenario_waits is None:
@@ -84,11 +80,7 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
         if not shared.is_file():
             raise situations.fail("a situations file, relative to this file", f"{situations.value!r}: no such file")
         other = load_yaml(shared)
-        other.only("format", "version", "groups")
-        if other["format"].value != "cobot-situations":
-            raise other["format"].fail("'cobot-situations'")
-        if other["version"].value != 1:
-            raise other["version"].fail("1")
+        other.header("cobot-situations", "groups")
         situations = other["groups"]
     groups = _groups(situations, set(cell.state_variables()))
     return Campaign(str(path), doc["name"].name(), scenarios, weights, names, total, lower, upper, groups)

@@ -1,4 +1,5 @@
-"""Checks that every configuration loader shares: the format/version header, positive numbers, vectors.
+"""Field checks that the configuration loaders share: positive numbers, vectors (the format/version
+header is ``Src.header``, which every loader of the project uses).
 
 A mistake names the file, the line and the field (cobot_safety.model.source).
 """
@@ -6,15 +7,6 @@ A mistake names the file, the line and the field (cobot_safety.model.source).
 from __future__ import annotations
 
 from cobot_safety.model.source import Src
-
-
-def check_header(doc: Src, fmt: str, *fields: str) -> None:
-    """The document is ``fmt`` version 1 and has no keys but the header and ``fields``."""
-    doc.only("format", "version", *fields)
-    if doc["format"].value != fmt:
-        raise doc["format"].fail(repr(fmt))
-    if doc["version"].value != 1:
-        raise doc["version"].fail("1")
 
 
 def positive(src: Src) -> float:

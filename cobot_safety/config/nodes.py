@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.config.fields import check_header, positive
+from cobot_safety.config.fields import positive
 from cobot_safety.model.source import load_yaml
 
 
@@ -36,7 +36,7 @@ class NodeSettings:
 
 def load_node_settings(path: Path) -> NodeSettings:
     doc = load_yaml(path)
-    check_header(doc, "cobot-nodes", "range_classifier", "safety_controller")
+    doc.header("cobot-nodes", "range_classifier", "safety_controller")
     rc = doc["range_classifier"].only("near", "close", "reference_scans", "reference_tolerance")
     near, close = positive(rc["near"]), positive(rc["close"])
     if not close < near:

@@ -127,11 +127,7 @@ def _section(doc: Src, field: str, keys: set[str]) -> dict[str, Topic]:
 def load_interface(path: Path, cell: Cell | None = None) -> InterfaceMap:
     """Load and check the topic map; with ``cell``, check it against the risk model's channels."""
     doc = load_yaml(path)
-    doc.only("format", "version", "channels", "topics")
-    if doc["format"].value != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].value != 1:
-        raise doc["version"].fail("1")
+    doc.header(FORMAT, "channels", "topics")
     topics = {**_section(doc, "channels", _keys(Channel)), **_section(doc, "topics", _keys(Device))}
     names: dict[str, str] = {}
     for topic in topics.values():

@@ -150,11 +150,7 @@ def _branch(src: Src, with_prob: bool) -> Branch:
 def load_process(path: Path) -> ProcessModel:
     """Read and check a process model file."""
     doc = load_yaml(path)
-    doc.only("format", "version", "name", "enums", "parameters", "constants", "domains", "actors", "variables", "commands")
-    if doc["format"].text() != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].integer() != 1:
-        raise doc["version"].fail("version 1")
+    doc.header(FORMAT, "name", "enums", "parameters", "constants", "domains", "actors", "variables", "commands")
 
     enums: dict[str, tuple[str, ...]] = {}
     for name, values in doc["enums"].items():

@@ -88,14 +88,8 @@ def _names_in(src: Src, allowed: set[str] | tuple[str, ...], what: str) -> tuple
 def load_risk(path: Path) -> RiskModel:
     """Read and check a risk model file (references into the process are checked in :mod:`cell`)."""
     doc = load_yaml(path)
-    doc.only(
-        "format", "version", "name", "process", "activities", "safety_modes", "shutdown_activity", "predicates",
-        "final", "mishap_escalation", "factors", "risk_gradient", "rewards", "interface",
-    )
-    if doc["format"].text() != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].integer() != 1:
-        raise doc["version"].fail("version 1")
+    doc.header(FORMAT, "name", "process", "activities", "safety_modes", "shutdown_activity", "predicates", "final",
+               "mishap_escalation", "factors", "risk_gradient", "rewards", "interface")
 
     activities: list[Activity] = []
     for item in doc["activities"].seq("a list of activities"):

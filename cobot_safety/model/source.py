@@ -196,6 +196,17 @@ class Src:
                 )
         return self
 
+    def header(self, fmt: str, *fields: str, version: int = 1) -> "Src":
+        """A file of the project's: its ``format`` names what it is and its ``version`` the layout
+        this loader reads, so a file of another kind or a newer layout is refused, not misread;
+        besides those two, only ``fields`` are allowed."""
+        self.only("format", "version", *fields)
+        if self["format"].value != fmt:
+            raise self["format"].fail(repr(fmt))
+        if self["version"].value != version:
+            raise self["version"].fail(str(version))
+        return self
+
     # -- sequences ----------------------------------------------------------
     def seq(self, expected: str = "a list") -> list["Src"]:
         if not isinstance(self.value, list):

@@ -61,11 +61,7 @@ def load_properties(path: Path, known_signals: set[str], names: set[str]) -> Pro
     import mtl
 
     doc = load_yaml(path)
-    doc.only("format", "version", "parameters", "signals", "properties")
-    if doc["format"].value != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].value != 1:
-        raise doc["version"].fail("1")
+    doc.header(FORMAT, "parameters", "signals", "properties")
     parameters = {k: v.number() for k, v in doc["parameters"].items()} if doc.has("parameters") else {}
     signals: dict[str, ex.Expr] = {}
     if doc.has("signals"):

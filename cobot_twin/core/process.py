@@ -52,9 +52,7 @@ class Skills:
 
 def load_skills(cell: Cell, geometry: CellConfig, path: Path) -> Skills:
     doc = load_yaml(path)
-    doc.only("format", "version", "actions", "idle_action", "assume", "resend_after", "switch_on")
-    if doc["format"].value != "cobot-skills":
-        raise doc["format"].fail("'cobot-skills'")
+    doc.header("cobot-skills", "actions", "idle_action", "assume", "resend_after", "switch_on")
     activities = cell.risk.activity_names
     actions: dict[str, Skill] = {}
     wc = {c.action for c in cell.process.commands if c.turn == "wc"}

@@ -138,11 +138,7 @@ def _step(src: Src, cell: CellConfig, waits: dict[str, float], constants: set[st
 def load_scenario(path: Path, cell: CellConfig, constants: set[str]) -> Scenario:
     """Load and check a scenario; ``constants`` are the process model's constant names."""
     doc = load_yaml(path)
-    doc.only("format", "version", "name", "description", "waits", "sim_limit", "operators")
-    if doc["format"].value != "cobot-scenario":
-        raise doc["format"].fail("'cobot-scenario'")
-    if doc["version"].value != 1:
-        raise doc["version"].fail("1")
+    doc.header("cobot-scenario", "name", "description", "waits", "sim_limit", "operators")
     waits = {name: item.number() for name, item in doc["waits"].items()} if doc.has("waits") else {}
     for name, value in waits.items():
         if value < 0:

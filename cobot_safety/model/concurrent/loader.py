@@ -116,13 +116,7 @@ def _factor(src: Src, names: tuple[str, ...], detectors: dict[str, Detector], op
 def load_concurrent_risk(path: Path) -> ConcurrentRiskModel:
     """Read and check a risk model in the concurrent format, and the process it names."""
     doc = load_extending(path)
-    doc.only("format", "version", "name", "description", "process", "start", "activities", "safety_modes",
-             "predicates", "final", "actors", "controller_variables", "reward_constants", "actions", "detectors",
-             "options", "factors")
-    if doc["format"].text() != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].integer() != 1:
-        raise doc["version"].fail("version 1")
+    doc.header(FORMAT, "name", "description", "process", "start", "activities", "safety_modes", "predicates", "final", "actors", "controller_variables", "reward_constants", "actions", "detectors", "options", "factors")
     activities = _ranked(doc["activities"], "activities", with_graph=True)
     act_names = {a.name for a in activities}
     for a, item in zip(activities, doc["activities"].seq(), strict=True):

@@ -141,11 +141,7 @@ def load_concurrent_process(path: Path, extra_variables: set[str] = frozenset())
     """Read and check a concurrent process file; ``extra_variables`` are those the generator adds
     (activity variables, the controller's), which the process's commands may assign too."""
     doc = load_extending(path)
-    doc.only("format", "version", "description", "enums", "formulas", "modules")
-    if doc["format"].text() != FORMAT:
-        raise doc["format"].fail(repr(FORMAT))
-    if doc["version"].integer() != 1:
-        raise doc["version"].fail("version 1")
+    doc.header(FORMAT, "description", "enums", "formulas", "modules")
     enums: dict[str, tuple[str, ...]] = {}
     seen: dict[str, str] = {}
     for name, values in doc["enums"].items():

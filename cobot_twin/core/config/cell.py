@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cobot_safety.config.fields import check_header, positive, vec
+from cobot_safety.config.fields import positive, vec
 from cobot_safety.encodings import Region
 from cobot_safety.interface.bindings import member_name
 from cobot_safety.model.source import Src, load_yaml
@@ -136,7 +136,7 @@ def _regions(src: Src) -> dict[Region, Box3]:
 
 def load_cell_config(path: Path) -> CellConfig:
     doc = load_yaml(path)
-    check_header(doc, "cobot-cell", "static", "robot", "workpieces", "human", "welder", "laser_scanner",
+    doc.header("cobot-cell", "static", "robot", "workpieces", "human", "welder", "laser_scanner",
                  "light_barrier", "accident_factors")
     robot = _robot(doc["robot"])
     wp = doc["workpieces"].only("left", "right", "tolerance")

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.config.fields import check_header, positive
+from cobot_safety.config.fields import positive
 from cobot_safety.encodings import SafetyMode
 from cobot_safety.interface.bindings import member_name
 from cobot_safety.model.source import load_yaml
@@ -40,7 +40,7 @@ class SafetyModes:
 
 def load_safety_modes(path: Path) -> SafetyModes:
     doc = load_yaml(path)
-    check_header(doc, "cobot-safety-modes", "modes", "separation", "contact")
+    doc.header("cobot-safety-modes", "modes", "separation", "contact")
     modes: dict[SafetyMode, ModeLimits] = {}
     section = doc["modes"].mapping()
     for name, item in section.items():

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cobot_safety.config.fields import check_header, positive
+from cobot_safety.config.fields import positive
 from cobot_safety.model.source import load_yaml
 
 
@@ -36,7 +36,7 @@ class TwinConfig:
 
 def load_twin_config(path: Path) -> TwinConfig:
     doc = load_yaml(path)
-    check_header(doc, "cobot-twin", "step", "sim_limit", "linger", "robot", "welder", "light_barrier", "operator")
+    doc.header("cobot-twin", "step", "sim_limit", "linger", "robot", "welder", "light_barrier", "operator")
     r = doc["robot"].only("substeps", "joint_speed", "scaling_rate", "restart_time", "watchdog")
     w = doc["welder"].only("weld_time", "watchdog")
     op = doc["operator"].only("walk_speed", "speed_jitter", "reach_time", "reset_delay")
