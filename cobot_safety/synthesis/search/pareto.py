@@ -152,6 +152,13 @@ def choose(front: Sequence[Candidate]) -> Candidate | None:
     return front[int(np.argmin(distance))]
 
 
+# Decimal places of a searched design parameter.  NSGA-II's variation operators call numpy's
+# transcendental functions, whose last bits differ between CPUs (SIMD kernels), so the raw points
+# differ in the 16th digit from machine to machine; evaluated on a grid of 1e-12, the search and
+# the shipped controller it chooses come out the same everywhere.
+PARAMETER_DIGITS = 12
+
+
 class _Formula6Problem(Problem):
     """Formula (6) for one configuration as a pymoo problem; remembers every candidate it evaluates."""
 
@@ -164,7 +171,7 @@ class _Formula6Problem(Problem):
     def _evaluate(self, x: np.ndarray, out: dict, *args: object, **kwargs: object) -> None:
         objs, constr = [], []
         for row in x:
-            point = {n: float(v) for n, v in zip(self.names, row, strict=True)}
+            point = {n: round(float(v), PARAMETER_DIGITS) for n, v in zip(self.names, row, strict=True)}
             cand = _candidate(self.cell, self.config, point, self.model.values(point))
             self.found.append(cand)
             objs.append(cand.objectives())
