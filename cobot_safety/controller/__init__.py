@@ -1,0 +1,1 @@
+"""The deployed safety controller: the policy table, its core (Algorithm 2), the policy protocol with the fail-safe supervisor and the two baselines, the sensor watchdog, the layer the nodes call, and the lockstep node."""

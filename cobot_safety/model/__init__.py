@@ -1,0 +1,1 @@
+"""The models: names (the vocabulary of every generated name, importing nothing), the risk and process models and their loaders, the cell (both checked together), expressions, and the concurrent format of Table 4 (concurrent/)."""

@@ -1,0 +1,1 @@
+"""Synthesis, by stage: generation (Algorithm 1, the PRISM text), storm (build, check, evaluate), search (Pareto front, policy table), study (Table 4, the increments, the stress family), concurrent (the multi-event-concurrent design); ``__main__`` is the command line."""
