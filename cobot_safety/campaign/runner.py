@@ -29,6 +29,7 @@ from cobot_safety.campaign.coverage import Combo, shown
 from cobot_safety.campaign.store import RESULT, Plan, folder_of, write_json
 from cobot_safety.campaign.vectors import TestVector
 from cobot_safety.model.cell import Cell
+from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.run.summary import RunSummary
 from cobot_safety.verify.trace import Trace
 
@@ -181,7 +182,7 @@ def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
 
 def timeline(trace: Trace, cell: Cell) -> dict[str, Any]:
     """What the report plots: the phases, the safety mode, the activities and where everybody was."""
-    keep = [f.phase for f in cell.factors] + ["safmod", "ract", "wact", "rloc"]
+    keep = [f.phase for f in cell.factors] + [SAFETY_MODE, "ract", "wact", "rloc"]
     return {"end": trace.end, "values": {v: trace.values[v] for v in keep if v in trace.values},
             "persons": dict(trace.persons), "accidents": trace.accidents}
 
@@ -202,13 +203,13 @@ def situation(trace: Trace, cell: Cell, t: float, distances: dict[str, list[tupl
         if line and line[0][0] <= t + 1e-9:
             far = [d for when, d in (distances or {}).get(person, []) if when <= t + 1e-9]
             people.append(f"{person} at {names['hloc'][_at(line, t)]}" + (f" ({far[-1]:.1f} m from the welder)" if far else ""))
-    v = {k: _at(trace.values[k], t) for k in ("ract", "rloc", "wact", "safmod") if k in trace.values}
+    v = {k: _at(trace.values[k], t) for k in ("ract", "rloc", "wact", SAFETY_MODE) if k in trace.values}
     machines = []
     if "ract" in v:
         machines.append(f"robot {names['ract'][v['ract']]}" + (f" at {names['rloc'][v['rloc']]}" if "rloc" in v else ""))
     if "wact" in v:
         machines.append(f"welder {names['wact'][v['wact']]}")
-    if "safmod" in v:
+    if SAFETY_MODE in v:
         machines.append(f"safety mode {names['safmod'][v['safmod']]}")
     return "; ".join([", ".join(people) or "nobody in the cell", *machines])
 

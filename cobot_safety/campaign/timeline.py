@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from cobot_safety.model.cell import Cell
+from cobot_safety.model.names import SAFETY_MODE
 
 
 def _steps(points: Sequence[Sequence[float]], end: float) -> tuple[list[float], list[float]]:
@@ -38,11 +39,11 @@ def png(timeline: dict[str, Any], cell: Cell, title: str) -> str:
     axes[0].set_yticks(range(len(names[phases[0]])) if phases else [])
     axes[0].set_yticklabels(names[phases[0]] if phases else [], fontsize=6)
     axes[0].legend(fontsize=6, loc="upper right", ncol=len(phases))
-    if "safmod" in values:
-        xs, ys = _steps(values["safmod"], end)
+    if SAFETY_MODE in values:
+        xs, ys = _steps(values[SAFETY_MODE], end)
         axes[1].step(xs, ys, where="post", color="black", linewidth=1.2)
-        axes[1].set_yticks(range(len(names["safmod"])))
-        axes[1].set_yticklabels(names["safmod"], fontsize=6)
+        axes[1].set_yticks(range(len(names[SAFETY_MODE])))
+        axes[1].set_yticklabels(names[SAFETY_MODE], fontsize=6)
     for person, line in sorted(timeline["persons"].items()):
         if line:
             xs, ys = _steps(line, end)

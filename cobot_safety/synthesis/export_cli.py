@@ -13,6 +13,7 @@ import argparse
 import hashlib
 from pathlib import Path
 
+from cobot_safety.files import write_atomic
 from cobot_safety.synthesis.cli_options import (
     add_controller_option,
     add_model_options,
@@ -58,9 +59,7 @@ def _export_concurrent(args: argparse.Namespace) -> int:
         raise UsageError(f"--model: expected a concurrent risk model file, found no file at {path}")
     text = generate(load_concurrent_risk(path))
     out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(out)
+    write_atomic(out, text)
     commands = sum(1 for line in text.splitlines() if line.startswith("[") and " -> " in line)
     emit({"written": str(out), "design": CONCURRENT, "setting": "mdp", "commands": commands,
           "sha256": hashlib.sha256(text.encode()).hexdigest()})
@@ -82,9 +81,7 @@ def run(args: argparse.Namespace) -> int:
         progress(f"warning: {warning}")
     model = generator.generate(args.setting, constants, configuration=config, open_parameters=args.setting == "dtmc")
     out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(model.text)
-    tmp.replace(out)
+    write_atomic(out, model.text)
     emit({"written": str(out), "setting": args.setting, "commands": model.commands, "sha256": model.sha256,
           "open_constants": [line.split()[2].rstrip(";") for line in model.text.splitlines()
                              if line.startswith("const ") and "=" not in line]})

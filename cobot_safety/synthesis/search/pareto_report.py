@@ -9,10 +9,12 @@ R_prod / (R_disruption + R_effort), is written as "productivity".
 from __future__ import annotations
 
 import csv
+import io
 import json
 from dataclasses import asdict
 from pathlib import Path
 
+from cobot_safety.files import write_all_atomic
 from cobot_safety.model import names
 from cobot_safety.synthesis.search.pareto import HARD_CONSTRAINTS, Candidate, SearchResult
 
@@ -31,11 +33,10 @@ def write_outputs(result: SearchResult, out: Path) -> dict[str, Path]:
     out.mkdir(parents=True, exist_ok=True)
     paths = {"csv": out / "pareto.csv", "json": out / "pareto.json", "png": out / "pareto.png", "chosen": out / "chosen.json"}
     rows = [_row(c) for c in result.front]
-    tmp_csv = paths["csv"].with_suffix(".csv.tmp")
-    with tmp_csv.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(rows[0]) if rows else ["controller"])
-        writer.writeheader()
-        writer.writerows(rows)
+    table = io.StringIO(newline="")
+    writer = csv.DictWriter(table, fieldnames=list(rows[0]) if rows else ["controller"])
+    writer.writeheader()
+    writer.writerows(rows)
     document = {
         "setting": result.setting,
         "constants": result.constants,
@@ -49,16 +50,14 @@ def write_outputs(result: SearchResult, out: Path) -> dict[str, Path]:
         "chosen": result.chosen.to_json() if result.chosen else None,
         "choice_rule": result.choice_rule,
     }
-    tmp_json = paths["json"].with_suffix(".json.tmp")
-    tmp_json.write_text(json.dumps(document, indent=2) + "\n")
-    tmp_png = paths["png"].with_suffix(".tmp.png")
-    plot_front(result, tmp_png)
-    tmp_chosen = paths["chosen"].with_suffix(".json.tmp")
     chosen = {"chosen": document["chosen"], "choice_rule": result.choice_rule, "setting": result.setting,
               "constants": result.constants}
-    tmp_chosen.write_text(json.dumps(chosen, indent=2) + "\n")
-    for tmp, final in ((tmp_csv, paths["csv"]), (tmp_json, paths["json"]), (tmp_png, paths["png"]), (tmp_chosen, paths["chosen"])):
-        tmp.replace(final)
+    write_all_atomic({
+        paths["csv"]: lambda tmp: tmp.write_text(table.getvalue(), newline=""),
+        paths["json"]: lambda tmp: tmp.write_text(json.dumps(document, indent=2) + "\n"),
+        paths["png"]: lambda tmp: plot_front(result, tmp),
+        paths["chosen"]: lambda tmp: tmp.write_text(json.dumps(chosen, indent=2) + "\n"),
+    })
     return paths
 
 

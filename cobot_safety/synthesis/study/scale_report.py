@@ -12,6 +12,7 @@ import os
 from pathlib import Path
 from typing import Sequence
 
+from cobot_safety.files import write_all_atomic
 from cobot_safety.synthesis.storm.mdp import Spread
 from cobot_safety.synthesis.study.scale import QUERY_NAMES, Row
 
@@ -163,14 +164,5 @@ def write(rows: Sequence[Row], out: Path, source: str) -> dict[str, Path]:
     contents = {"table4.csv": csv_text(rows).encode(), "table4.md": markdown_text(rows, source).encode(),
                 "table4.png": png_bytes(rows)}
     out.mkdir(parents=True, exist_ok=True)
-    temps: dict[str, Path] = {}
-    try:
-        for name, data in contents.items():
-            temps[name] = out / f".{name}.tmp"
-            temps[name].write_bytes(data)
-        for name, tmp in temps.items():
-            tmp.replace(out / name)
-    finally:
-        for tmp in temps.values():
-            tmp.unlink(missing_ok=True)
+    write_all_atomic({out / name: (lambda tmp, data=data: tmp.write_bytes(data)) for name, data in contents.items()})
     return {name: out / name for name in contents}
