@@ -20,11 +20,19 @@ import shutil
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.config.location import ConfigNotFound
+from cobot_safety.controller.provenance import (
+    ALLOW_FLAG,
+    ModelMismatch,
+    check_model,
+    model_files,
+    refusal,
+)
 from cobot_safety.interface.topics import Device
 from cobot_safety.launch import DomainUnavailableError, lease_domain_id
 from cobot_safety.launch.domain import environment_note
@@ -51,6 +59,9 @@ def parser() -> argparse.ArgumentParser:
                    help="simulated seconds per wall second: 1 real time, 5 five times faster, 0 as fast as possible (default)")
     p.add_argument("--controller", default=None,
                    help="a policy table, 'none', or 'always-stop' (default: config/controllers/default.json)")
+    p.add_argument(ALLOW_FLAG, action="store_true",
+                   help="run a policy table whose recorded model hashes differ from the loaded model's "
+                        "(for experiments; a warning, and the mismatch is written into the bag's metadata)")
     p.add_argument("--compose", action="store_true", help="all nodes in this one process (fast campaigns)")
     p.add_argument("--bag", type=Path, default=None, help="the bag to write (default runs/<scenario>-seed<N>-<time>)")
     p.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
@@ -82,21 +93,24 @@ def _options(args: argparse.Namespace) -> RunPlan:
     waits = [float(w) for w in args.waits.split(",")] if args.waits else None
     if waits is not None:
         scenario = scenario.with_waits(waits)
-    controller, controller_file, constants = _controller(args.controller, folder, cell)
+    chosen = _controller(args.controller, folder, cell, args.allow_model_mismatch)
     faults = tuple(parse_fault(f) for f in args.fault)
     bag = args.bag or Path("runs") / f"{scenario.name}-seed{args.seed}-{datetime.now(timezone.utc):%Y%m%d-%H%M%S}"
     if bag.exists():
         raise ValueError(f"--bag: expected a path that does not exist yet, found {bag}")
     bag.parent.mkdir(parents=True, exist_ok=True)
     meta = {bags.META_SEED: str(args.seed), bags.META_SCENARIO: scenario.file, bags.META_WAITS: json.dumps(scenario.waits),
-            bags.META_CONTROLLER: controller or "", bags.META_STEP: f"{twin.step:g}",
+            bags.META_CONTROLLER: chosen.name, bags.META_STEP: f"{twin.step:g}",
             bags.META_COMMAND: shlex.join(["python", "-m", "cobot_safety.run_graph", *sys.argv[1:]])}
-    if controller_file is not None:
-        meta[bags.META_CONTROLLER_SHA256] = hashlib.sha256(controller_file.read_bytes()).hexdigest()
+    if chosen.file is not None:
+        meta[bags.META_CONTROLLER_SHA256] = hashlib.sha256(chosen.file.read_bytes()).hexdigest()
+    if chosen.mismatch:
+        meta[bags.META_MODEL_MISMATCH] = chosen.mismatch
     graph = GraphOptions(
         scenario=scenario.file, operators=[o.id for o in scenario.operators], seed=args.seed, rate=args.rate,
         step=twin.step, sim_limit=args.sim_limit or scenario.sim_limit or twin.sim_limit, linger=twin.linger,
-        controller=controller, constants=constants, bag=bag, storage=args.storage, waits=waits,
+        controller=chosen.name, allow_model_mismatch=bool(chosen.mismatch), constants=chosen.constants,
+        bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without),
         silence={f.node: f.at for f in faults if f.kind is FaultKind.SILENCE}, meta=meta,
         process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
@@ -110,18 +124,36 @@ def _options(args: argparse.Namespace) -> RunPlan:
                    remaps=tuple(args.remap), discovery_timeout_s=args.discovery_timeout)
 
 
-def _controller(name: str | None, folder: ConfigFolder, cell: Cell) -> tuple[str | None, Path | None, dict[str, float]]:
-    """(what the controller node gets, the policy table's file, the table's design parameters for the people).
+@dataclass(frozen=True)
+class ChosenController:
+    """The --controller choice, read and checked against the loaded model before any node starts."""
 
-    A baseline ('none', 'always-stop') has no table; no name means the shipped default table."""
+    name: str  # what the controller node gets: the table's path, 'none' or 'always-stop'
+    file: Path | None  # the policy table's file; None for a baseline
+    constants: dict[str, float]  # the table's design parameters, for the people's obedience
+    mismatch: str = ""  # with --allow-model-mismatch: how the table's model differs from the loaded one
+
+
+def _controller(name: str | None, folder: ConfigFolder, cell: Cell, allow_mismatch: bool) -> ChosenController:
+    """A baseline ('none', 'always-stop') has no table; no name means the shipped default table.
+
+    A table synthesised from other model files than the loaded ones is refused (ModelMismatch),
+    or, with --allow-model-mismatch, run with a warning."""
     if name in ("none", "always-stop"):
-        return name, None, {}
+        return ChosenController(name, None, {})
     from cobot_safety.controller.table import PolicyTable
 
     file = Path(name) if name else folder.default_controller
     table = PolicyTable.load(file)
     constants = {k: float(v) for k, v in table.meta.get("constants", {}).items() if k in cell.process.parameters}
-    return str(file), file, constants
+    mismatches = check_model(table.meta, model_files(cell))
+    if not mismatches:
+        return ChosenController(str(file), file, constants)
+    message = refusal(file, mismatches)
+    if not allow_mismatch:
+        raise ModelMismatch(message)
+    print(f"run_graph: warning: {ALLOW_FLAG}: {message}", file=sys.stderr, flush=True)
+    return ChosenController(str(file), file, constants, message)
 
 
 def main(argv: list[str] | None = None) -> int:

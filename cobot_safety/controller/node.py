@@ -10,13 +10,16 @@ time; nothing below it knows about steps.
 
 ``--controller FILE`` loads a policy table (default: the one shipped in
 config/controllers/default.json); ``none`` runs without a controller;
-``always-stop`` is the baseline that stops on any sensor trip.
+``always-stop`` is the baseline that stops on any sensor trip.  A table synthesised from
+other model files than the loaded ones is refused at start (exit 2) unless
+``--allow-model-mismatch``; at start the node logs the table's verified figures.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import sys
 import time
 from typing import Any
 
@@ -24,6 +27,14 @@ from cobot_msgs.msg import OperatorNotification, RiskState
 
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.controller.layer import Arrivals, SafetyLayer, load_policy
+from cobot_safety.controller.provenance import (
+    ALLOW_FLAG,
+    ModelMismatch,
+    check_model,
+    model_files,
+    refusal,
+    verified_figures,
+)
 from cobot_safety.interface.bindings import bind, check_table_encodings
 from cobot_safety.interface.convert import (
     commands_to_messages,
@@ -57,6 +68,7 @@ class SafetyControllerNode(LockstepNode):
         self.description, self.sha256 = chosen.description, chosen.sha256
         if chosen.table is not None:
             check_table_encodings(self.bindings, chosen.table.encodings, self.description)
+            self._check_model(chosen.table.meta, args.allow_model_mismatch)
         self.layer = SafetyLayer(self.cell, chosen.policy, settings.sensor_timeout)
         monitored = self.cell.risk.interface.monitored
         self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
@@ -80,6 +92,15 @@ class SafetyControllerNode(LockstepNode):
         self.log: list[str] = []
         self.decision_wall_s: list[float] = []  # the decision itself: inputs to published requests
         self.command_steps: list[tuple[int, float]] = []  # (step, monotonic time the requests were out)
+
+    def _check_model(self, meta: dict[str, Any], allowed: bool) -> None:
+        """Refuse a table synthesised from other model files (ModelMismatch), unless allowed; log what was verified."""
+        mismatches = check_model(meta, model_files(self.cell))
+        if mismatches and not allowed:
+            raise ModelMismatch(refusal(self.description, mismatches))
+        if mismatches:
+            self.get_logger().warning(f"{ALLOW_FLAG}: {refusal(self.description, mismatches)}")
+        self.get_logger().info(f"policy table {self.description}: {verified_figures(meta)}")
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         began = time.perf_counter()
@@ -122,17 +143,24 @@ class SafetyControllerNode(LockstepNode):
 
 
 NODE = SafetyControllerNode
+EXIT_MODEL_MISMATCH = 2  # as run_graph's bad input
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
     parser.add_argument("--controller", default=None,
                         help="a policy table file, 'none' or 'always-stop' (default: config/controllers/default.json)")
+    parser.add_argument(ALLOW_FLAG, action="store_true",
+                        help="run a policy table whose recorded model hashes differ from the loaded model's (experiments)")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), SafetyControllerNode, argv)
+    try:
+        return node_process(build_parser(), SafetyControllerNode, argv)
+    except ModelMismatch as exc:
+        print(f"safety_controller: error: {exc}", file=sys.stderr)
+        return EXIT_MODEL_MISMATCH
 
 
 if __name__ == "__main__":

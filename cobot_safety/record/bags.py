@@ -19,6 +19,7 @@ META_SCENARIO = "cobot_safety.scenario"
 META_WAITS = "cobot_safety.waits"
 META_CONTROLLER = "cobot_safety.controller"
 META_CONTROLLER_SHA256 = "cobot_safety.controller_sha256"
+META_MODEL_MISMATCH = "cobot_safety.model_mismatch"  # --allow-model-mismatch: how the table's model differs
 META_STEP = "cobot_safety.step"
 META_COMMAND = "cobot_safety.command"
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cobot_safety.controller.provenance import ALLOW_FLAG
 from cobot_safety.node_common import SAFETY_CONTROLLER
 
 CLOCK = "clock"
@@ -58,6 +59,7 @@ class GraphOptions:
     config: Path | None = None
     process_status: str = "process/status"  # the process controller's status topic: it ends the run
     outside_members: list[str] = field(default_factory=list)  # nodes started elsewhere that join the lockstep run
+    allow_model_mismatch: bool = False  # the controller runs a table synthesised from other model files
 
 
 def operator_node_name(person: str) -> str:
@@ -87,6 +89,8 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
         args = list(common)
         if name == SAFETY_CONTROLLER and opts.controller is not None:
             args += ["--controller", opts.controller]
+        if name == SAFETY_CONTROLLER and opts.allow_model_mismatch:
+            args += [ALLOW_FLAG]
         if name in opts.silence:
             args += ["--silence-at", f"{opts.silence[name]:g}"]
         if name == SNOOPER:

@@ -9,6 +9,7 @@ from typing import Callable
 import pytest
 
 from cobot_safety.controller.core import Controller, Move, Unknown
+from cobot_safety.controller.provenance import check_model, model_files
 from cobot_safety.controller.table import PolicyTable, TableError
 from cobot_safety.model.cell import TURN_VARIABLE, Cell, load_cell
 from cobot_safety.synthesis.generation.design_space import parse_controller
@@ -54,8 +55,9 @@ def test_replay_takes_the_models_actions_in_every_reachable_controller_state(ext
     assert replayed == len(extraction.choice_of_state) > 100
 
 
-def test_the_table_is_versioned_and_names_its_model(extraction) -> None:
+def test_the_table_is_versioned_and_names_its_model(extraction, cell: Cell) -> None:
     data = extraction.table.to_json()
+    assert check_model(data, model_files(cell)) == []  # the hashes of the files it was synthesised from
     assert data["format"] == "cobot-policy-table" and data["version"] == 1
     assert data["model"]["sha256"] == extraction.model.sha256 and len(data["model"]["sha256"]) == 64
     assert data["scheduler"]["objective"] == "mishap"
