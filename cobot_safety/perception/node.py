@@ -16,6 +16,7 @@ from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
 from cobot_safety.perception.core import RangeClassifier
+from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.member import LockstepNode, StepInfo
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.spin import node_process
@@ -30,7 +31,7 @@ class RangeClassifierNode(LockstepNode):
         rc = setup.nodes.range_classifier
         self.core = RangeClassifier(rc.near, rc.close, rc.reference_scans, rc.reference_tolerance)
         self.out = self.publisher(DistanceMeasurement, setup.topic(Channel.DISTANCE))
-        self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN))
+        self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN), qos=DEVICE_QOS)
         self.sensor_id = args.sensor_id
         self.last: int | None = None
         self.changed_steps: list[int] = []  # steps in which the classification changed (for the benchmarks)

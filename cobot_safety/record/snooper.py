@@ -4,7 +4,9 @@ It is the recording member of the lockstep run: it runs last in every step,
 once every message that members published has arrived, so the bag holds all
 of them, stamped with the sim time they were published at.  Topics of
 non-members (a real device on the same domain) are found in the ROS graph
-and recorded too.  The bag is written under a temporary name and renamed
+and recorded too, with the QoS their publishers offer (as ``ros2 bag record``
+does: a best-effort driver is recorded best-effort); the members' topics are
+recorded reliably, as the lockstep counts them.  The bag is written under a temporary name and renamed
 when it is complete; the summary compares, topic by topic, what publishers
 sent with what the bag holds.
 
@@ -20,10 +22,12 @@ import time
 from pathlib import Path
 from typing import Any
 
+from rclpy.qos import QoSProfile
 from rosgraph_msgs.msg import Clock
 
+from cobot_safety.qos import offered_qos
 from cobot_safety.record.bags import typestore
-from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg, sender_key
+from cobot_safety.sim.member import PAYLOAD_QOS, LockstepNode, StepInfo, from_time_msg, sender_key
 from cobot_safety.sim.protocol import CLOCK_TOPIC, EVERYTHING, Phase
 from cobot_safety.sim.spin import node_process
 
@@ -75,7 +79,7 @@ class SnooperNode(LockstepNode):
         for topic, kind, publishers in zip(msg.topics, msg.types, msg.publishers, strict=True):
             self._record(topic, kind, publishers > 1)
 
-    def _record(self, topic: str, kind: str, several: bool = False) -> None:
+    def _record(self, topic: str, kind: str, several: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> None:
         """Subscribe raw; where several members publish, sort each step's messages by sender
         (deserialising just for that), so that the bag's order does not depend on DDS."""
         if topic in self.types or topic.startswith(IGNORED_PREFIXES):
@@ -88,7 +92,7 @@ class SnooperNode(LockstepNode):
 
             def key(raw: bytes, cls: Any = cls) -> Any:
                 return sender_key(deserialize_message(raw, cls))
-        self.subscription(cls, topic, sort_key=key, raw=True)
+        self.subscription(cls, topic, sort_key=key, raw=True, qos=qos)
         self._connect(topic, kind)
 
     def _connect(self, topic: str, kind: str) -> None:
@@ -104,8 +108,12 @@ class SnooperNode(LockstepNode):
         self.last_scan = now
         for topic, kinds in self.get_topic_names_and_types():
             if topic not in self.types and len(kinds) == 1 and kinds[0].count("/") == 2:
+                # not a member's topic: wait for its publishers, then take the QoS they offer
+                publishers = self.get_publishers_info_by_topic(topic)
+                if not publishers:
+                    continue
                 try:
-                    self._record(topic, kinds[0])
+                    self._record(topic, kinds[0], qos=offered_qos(publishers, PAYLOAD_QOS.depth))
                 except (ImportError, AttributeError, KeyError):
                     self.get_logger().warning(f"cannot record {topic}: unknown type {kinds[0]}")
 

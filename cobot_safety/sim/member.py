@@ -23,6 +23,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.time import Time
 
 from cobot_safety.encodings import AckKind, StepKind
+from cobot_safety.qos import incompatible_qos_logged
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
@@ -134,8 +135,9 @@ class LockstepNode(Node):
         return pub
 
     def subscription(self, msg_type: Any, topic: str, sort_key: Callable[[Any], Any] | None = None,
-                     raw: bool = False) -> str:
-        """Buffer messages of ``topic`` for ``on_step``; returns the resolved topic name."""
+                     raw: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> str:
+        """Buffer messages of ``topic`` for ``on_step``; returns the resolved topic name.  ``qos``:
+        DEVICE_QOS for a device's topic, which a driver outside the run may publish best-effort."""
         holder: dict[str, str] = {}
 
         def arrived(msg: Any) -> None:
@@ -147,7 +149,8 @@ class LockstepNode(Node):
             elif self._stopping is not None:
                 self._try_stop()
 
-        sub = self.create_subscription(msg_type, topic, arrived, PAYLOAD_QOS, raw=raw)
+        told = incompatible_qos_logged(self.get_logger(), self.resolve_topic_name(topic))
+        sub = self.create_subscription(msg_type, topic, arrived, qos, raw=raw, event_callbacks=told)
         holder["name"] = sub.topic_name
         self._buffered_subs[sub.topic_name] = sub
         self._sort_keys[sub.topic_name] = sort_key

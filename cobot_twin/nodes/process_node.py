@@ -22,6 +22,7 @@ from cobot_safety.encodings import Activity, Region
 from cobot_safety.interface.convert import model_initial
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
+from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
@@ -53,7 +54,7 @@ class ProcessControllerNode(LockstepNode):
         self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))
         self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
         self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
-        self.t_joints = self.subscription(JointState, t(Device.JOINT_STATES))
+        self.t_joints = self.subscription(JointState, t(Device.JOINT_STATES), qos=DEVICE_QOS)
         self.joint_names = list(setup.geometry.robot.joints)
         self.first = True
         self.log: list[str] = []

@@ -1,0 +1,69 @@
+"""The QoS with which the project meets devices it did not write, and the log of a QoS mismatch.
+
+A subscriber that requests reliable delivery matches only reliable publishers:
+a best-effort publisher (many LiDAR drivers, simulator bridges) is never
+connected, and the subscriber receives nothing at all.  A best-effort
+subscriber matches both kinds, so every subscription to a device's topic
+(``scan``, ``joint_states``, ``humans/joint_states``) is best-effort and
+volatile: whatever a driver offers, its messages arrive.
+
+The recorder does what ``ros2 bag record`` does for topics it finds in the
+graph: it asks for what the publishers offer (best-effort if any of them is,
+transient-local only if all of them are), so that it records every publisher
+it finds and a latched status topic's last message too.
+
+A mismatch that remains (a publisher offering less than a subscription
+requests) is logged once per subscription, naming the topic and the policy:
+it is never silent.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+from rclpy.event_handler import QoSRequestedIncompatibleQoSInfo, SubscriptionEventCallbacks
+from rclpy.qos import (
+    DurabilityPolicy,
+    HistoryPolicy,
+    QoSProfile,
+    ReliabilityPolicy,
+    qos_policy_name_from_kind,
+)
+
+# Deep enough for any one lockstep step's traffic (the member drains it every step), as the
+# lockstep's reliable payload topics are; a live reader that is busy for a while loses nothing
+# to its own history either.
+DEVICE_DEPTH = 200
+
+DEVICE_QOS = QoSProfile(depth=DEVICE_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT,
+                        durability=DurabilityPolicy.VOLATILE)
+
+
+def offered_qos(publishers: Iterable[Any], depth: int) -> QoSProfile:
+    """The profile that matches every publisher in ``publishers`` (rclpy TopicEndpointInfo), as
+    ``ros2 bag record`` chooses it: reliable unless one of them is best-effort, transient-local
+    only if all of them are."""
+    offers = [p.qos_profile for p in publishers]
+    best_effort = any(q.reliability == ReliabilityPolicy.BEST_EFFORT for q in offers)
+    latched = bool(offers) and all(q.durability == DurabilityPolicy.TRANSIENT_LOCAL for q in offers)
+    return QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST,
+                      reliability=ReliabilityPolicy.BEST_EFFORT if best_effort else ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+
+def incompatible_qos_logged(logger: Any, topic: str) -> SubscriptionEventCallbacks:
+    """Event callbacks for one subscription: the first incompatible publisher is logged as a
+    warning with the topic and the policy that does not match; later ones stay quiet."""
+    told = False
+
+    def incompatible(info: QoSRequestedIncompatibleQoSInfo) -> None:
+        nonlocal told
+        if told:
+            return
+        told = True
+        policy = qos_policy_name_from_kind(info.last_policy_kind)
+        logger.warning(f"{topic}: a publisher offers a QoS incompatible with this subscription "
+                       f"(policy {policy}); its messages are not received")
+
+    return SubscriptionEventCallbacks(incompatible_qos=incompatible)
