@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from twin_run import messages, run_graph
 
 from cobot_safety.encodings import DistanceClass
@@ -19,10 +20,13 @@ from cobot_safety.encodings import DistanceClass
 SIM_LIMIT_S = "4"
 
 
-def test_a_best_effort_scanner_replaces_the_laser_twin(tmp_path: Path, ros_child_env, ros_domain) -> None:
-    """Its scans are classified (an object at 1.0 m is near) and the bag holds them."""
+@pytest.mark.parametrize("offered", ["best-effort", "reliable"])
+def test_an_outside_scanner_replaces_the_laser_twin(offered: str, tmp_path: Path, ros_child_env, ros_domain) -> None:
+    """Its scans are classified (an object at 1.0 m is near) and the bag holds them, whether
+    the driver offers best-effort (many LiDARs) or reliable delivery (sick_safetyscanners2)."""
     summary_file = tmp_path / "scanner.json"
-    scanner = subprocess.Popen([sys.executable, "-m", "best_effort_scanner", "--object-at", "1.0",
+    extra = ["--reliable"] if offered == "reliable" else []
+    scanner = subprocess.Popen([sys.executable, "-m", "best_effort_scanner", "--object-at", "1.0", *extra,
                                 "--summary", str(summary_file)], env=ros_child_env,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
@@ -36,17 +40,24 @@ def test_a_best_effort_scanner_replaces_the_laser_twin(tmp_path: Path, ros_child
     assert "laser_scanner" not in s["nodes"]
     assert "incompatible" not in done.stderr.lower(), done.stderr[-4000:]
     scans = messages(bag, "/scan")
-    beams = json.loads(summary_file.read_text())["beams"]
-    assert scans and {len(m.ranges) for _t, _s, m in scans} == {beams}, scanner_log
+    sent = json.loads(summary_file.read_text())
+    assert scans and {len(m.ranges) for _t, _s, m in scans} == {sent["beams"]}, scanner_log
     assert s["recorded"]["/scan"] == len(scans)
     distances = [m for _t, _s, m in messages(bag, "/cell/distance")]
     near = [m for m in distances if m.classification == int(DistanceClass.NEAR)]
     assert near, [(m.distance, m.classification) for m in distances]
     assert all(abs(m.distance - 1.0) < 0.01 and m.header.frame_id == "laser" for m in near)
-    # derived from the scans: each measurement carries the stamp of a scan the bag holds
-    scan_stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for _t, _s, m in scans}
-    assert {(m.header.stamp.sec, m.header.stamp.nanosec) for m in near} <= scan_stamps
+    # The recorder finds an outside topic in the graph once the run has started, so the scans
+    # the classifier took before that are not in the bag; from then on none is missing, and each
+    # measurement carries the stamp of a scan that was sent.
+    recorded = [stamp(m) for _t, _s, m in scans]
+    assert [t for t in sent["stamps"] if recorded[0] <= t <= recorded[-1]] == recorded
+    assert {stamp(m) for m in near} <= set(sent["stamps"])
+    assert max(stamp(m) for m in near) >= recorded[0]
 
+
+def stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
 
 def test_a_publisher_a_subscription_cannot_match_is_named_once(tmp_path: Path, ros_child_env, ros_domain) -> None:
     """A best-effort publisher on a topic the run reads reliably (the welder's sparks): every

@@ -3,6 +3,7 @@
 Shaped like the drivers the cell meets (many LiDAR drivers and simulator bridges):
 best-effort, volatile, depth 1, every scan stamped with the node's own clock's
 now() (wall time), on its own timer; it is not a member of the lockstep run.
+--reliable makes it sick_safetyscanners2 (reliable, volatile, depth 1).
 The beams are the laser twin's (config/cell.yaml).  After it has a subscriber it
 sends --background scans of an empty cell (the classifier learns its contour
 from the first ones), then an object --object-at metres in front of it.
@@ -22,8 +23,6 @@ from sensor_msgs.msg import LaserScan
 from cobot_safety.sim.spin import node_process
 from cobot_twin.core.config.cell import load_cell_config
 
-BEST_EFFORT = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT,
-                         durability=DurabilityPolicy.VOLATILE)
 CELL_FILE = Path(__file__).resolve().parents[3] / "config" / "cell.yaml"
 BACKGROUND_M = 4.0  # the fence, everywhere
 OBJECT_HALF_WIDTH = 0.1  # rad: a person's legs at 1 m
@@ -34,9 +33,12 @@ class BestEffortScanner(Node):
         super().__init__("best_effort_scanner")
         self.laser = load_cell_config(CELL_FILE).laser
         self.args = args
-        self.published = 0
+        self.stamps: list[float] = []  # of every scan sent, for the tests to find in the bag
         self.after_match = 0
-        self._pub = self.create_publisher(LaserScan, "scan", BEST_EFFORT)
+        reliability = ReliabilityPolicy.RELIABLE if args.reliable else ReliabilityPolicy.BEST_EFFORT
+        qos = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=reliability,
+                         durability=DurabilityPolicy.VOLATILE)
+        self._pub = self.create_publisher(LaserScan, "scan", qos)
         self.create_timer(1.0 / args.rate, self._tick)
 
     def _ranges(self, intruding: bool) -> list[float]:
@@ -62,10 +64,10 @@ class BestEffortScanner(Node):
         scan.range_min, scan.range_max = laser.range_min, laser.range_max
         scan.ranges = self._ranges(self.after_match > self.args.background)
         self._pub.publish(scan)
-        self.published += 1
+        self.stamps.append(scan.header.stamp.sec + scan.header.stamp.nanosec * 1e-9)
 
     def summary(self) -> dict[str, Any]:
-        return {"node": self.get_name(), "published": self.published, "beams": self.laser.rays,
+        return {"node": self.get_name(), "published": len(self.stamps), "stamps": self.stamps, "beams": self.laser.rays,
                 "angle_span": math.degrees(self.laser.field_of_view)}
 
 
@@ -73,5 +75,6 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--rate", type=float, default=25.0, help="scans per second of wall time")
     parser.add_argument("--background", type=int, default=25, help="scans of the empty cell after the first match")
+    parser.add_argument("--reliable", action="store_true", help="offer reliable delivery, as sick_safetyscanners2 does")
     parser.add_argument("--object-at", type=float, default=1.0, help="the object's distance [m]")
     raise SystemExit(node_process(parser, BestEffortScanner))
