@@ -3,9 +3,13 @@
 A subscriber that requests reliable delivery matches only reliable publishers:
 a best-effort publisher (many LiDAR drivers, simulator bridges) is never
 connected, and the subscriber receives nothing at all.  A best-effort
-subscriber matches both kinds, so every subscription to a device's topic
-(``scan``, ``joint_states``, ``humans/joint_states``) is best-effort and
-volatile: whatever a driver offers, its messages arrive.
+subscriber matches both kinds, so where a node that a real cell deploys reads
+a device's topic (the range classifier's ``scan``, the process controller's
+``joint_states``) it subscribes best-effort and volatile: whatever a driver
+offers, its messages arrive.  From a lockstep member on the same host the
+link is then best-effort too; the lockstep counts every message, so a loss
+would stall the step rather than pass unseen, and the determinism tests
+compare every message of a run.
 
 The recorder does what ``ros2 bag record`` does for topics it finds in the
 graph: it asks for what the publishers offer (best-effort if any of them is,

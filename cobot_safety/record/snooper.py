@@ -4,9 +4,10 @@ It is the recording member of the lockstep run: it runs last in every step,
 once every message that members published has arrived, so the bag holds all
 of them, stamped with the sim time they were published at.  Topics of
 non-members (a real device on the same domain) are found in the ROS graph
-and recorded too, with the QoS their publishers offer (as ``ros2 bag record``
-does: a best-effort driver is recorded best-effort); the members' topics are
-recorded reliably, as the lockstep counts them.  The bag is written under a temporary name and renamed
+once the run has started and recorded from then on, with the QoS their
+publishers offer (as ``ros2 bag record`` does: a best-effort driver is
+recorded best-effort); the members' topics are recorded reliably, as the
+lockstep counts them.  The bag is written under a temporary name and renamed
 when it is complete; the summary compares, topic by topic, what publishers
 sent with what the bag holds.
 
