@@ -105,6 +105,8 @@ class StepKind(IntEnum):
     MATCH = 0
     STEP = 1
     STOP = 2
+    START = 3  # live: begin, no steps follow
+    HALT = 4  # live: stop publishing, acknowledge with the final counts
 
 
 class AckKind(IntEnum):

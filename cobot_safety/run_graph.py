@@ -1,7 +1,9 @@
 """Run the digital twin of the welding cell with the safety controller in the loop: `python -m cobot_safety.run_graph`.
 
 Every node runs in its own process (or all in one with --compose) on a ROS
-domain of the run's own, in lockstep sim time.  The run ends when the
+domain of the run's own, in lockstep sim time, or, with --live, in real time
+on the ROS clock, each twin on its own rate and the safety controller
+event-driven, as on a real cell.  The run ends when the
 production cycle completes or the sim-time limit passes; the snooper's bag
 holds every message, and the summary is read back from it.
 
@@ -55,8 +57,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--scenario", default="U", help="U, MU or a scenario file (default U)")
     p.add_argument("--waits", default=None, help="w1,w2,w3,w4: the scenario's named waits [s]")
     p.add_argument("--seed", type=int, default=1, help="the run's seed (default 1)")
-    p.add_argument("--rate", type=float, default=0.0,
+    p.add_argument("--rate", type=float, default=None,
                    help="simulated seconds per wall second: 1 real time, 5 five times faster, 0 as fast as possible (default)")
+    p.add_argument("--live", action="store_true",
+                   help="run live in real time on the ROS clock (no lockstep; --sim-limit is then wall seconds)")
     p.add_argument("--controller", default=None,
                    help="a policy table, 'none', or 'always-stop' (default: config/controllers/default.json)")
     p.add_argument(ALLOW_FLAG, action="store_true",
@@ -107,7 +111,8 @@ def _options(args: argparse.Namespace) -> RunPlan:
     if chosen.mismatch:
         meta[bags.META_MODEL_MISMATCH] = chosen.mismatch
     graph = GraphOptions(
-        scenario=scenario.file, operators=[o.id for o in scenario.operators], seed=args.seed, rate=args.rate,
+        scenario=scenario.file, operators=[o.id for o in scenario.operators], seed=args.seed, rate=args.rate or 0.0,
+        live=bool(args.live),
         step=twin.step, sim_limit=args.sim_limit or scenario.sim_limit or twin.sim_limit, linger=twin.linger,
         controller=chosen.name, allow_model_mismatch=bool(chosen.mismatch), constants=chosen.constants,
         bag=bag, storage=args.storage, waits=waits,
@@ -158,8 +163,8 @@ def _controller(name: str | None, folder: ConfigFolder, cell: Cell, allow_mismat
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.rate < 0:
-        print(f"run_graph: error: --rate: expected >= 0, found {args.rate}", file=sys.stderr)
+    if problem := _refused(args):
+        print(f"run_graph: error: {problem}", file=sys.stderr)
         return EXIT_USAGE
     with tempfile.TemporaryDirectory(prefix="cobot-run-") as tmp:
         summaries = Path(tmp)
@@ -186,6 +191,17 @@ def main(argv: list[str] | None = None) -> int:
     if not outcome.ok:
         return outcome.exit_code or EXIT_FAILED
     return 0 if summary.passed else EXIT_FAILED
+
+
+def _refused(args: argparse.Namespace) -> str | None:
+    """Options that contradict each other, or a value out of range."""
+    if args.rate is not None and args.live:
+        return "--rate: a live run runs in real time; expected no --rate with --live"
+    if args.live and args.fault:
+        return "--fault: expected no planned faults with --live (a live run's faults come from outside: kill, SIGSTOP)"
+    if args.rate is not None and args.rate < 0:
+        return f"--rate: expected >= 0, found {args.rate}"
+    return None
 
 
 def _run(nodes: list[Node], domain_id: int, plan: RunPlan) -> RunOutcome:

@@ -10,5 +10,6 @@ range_classifier:
   reference_tolerance: 0.15  # a return this close to the contour is background
 
 safety_controller:
-  sensor_timeout: 0.5      # a sensor silent this long counts as a detection (and a fault)
+  sensor_timeout: 0.6      # a sensor silent this long counts as a detection (and a fault); above the slowest heartbeat (the light barrier, 0.5 s)
   settle_time: 3.0         # the devices may take this long to report all effects of one process action
+  heartbeat_rate: 20.0     # live: risk state at least this often (Hz); the devices' watchdogs wait for it

@@ -26,3 +26,11 @@ operator:
   speed_jitter: 0.1        # fraction; each operator's speed is drawn once from the seed
   reach_time: 0.8          # s to move the hand to a target or back
   reset_delay: 2.0         # s from seeing a protective stop with the cell clear to pressing reset
+
+live:                      # run_graph --live: each twin on its own timer, in Hz of wall time
+  robot: 100               # joint states and the robot's channels, as the UR driver publishes them
+  welder: 50
+  laser_scanner: 25        # as a safety laser scanner scans
+  light_barrier: 50        # sampled this often; published on change and every heartbeat
+  operator: 50
+  process_controller: 20

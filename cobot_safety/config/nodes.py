@@ -25,6 +25,7 @@ class RangeClassifierSettings:
 class SafetyControllerSettings:
     sensor_timeout: float  # a sensor silent this long counts as a detection (and a fault)
     settle_time: float  # the devices may take this long to report all effects of one process action
+    heartbeat_rate: float  # live: the risk state is published at least this often (Hz)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -44,10 +45,11 @@ def load_node_settings(path: Path) -> NodeSettings:
     scans = rc["reference_scans"].integer()
     if scans < 1:
         raise rc["reference_scans"].fail("an integer >= 1", repr(scans))
-    sc = doc["safety_controller"].only("sensor_timeout", "settle_time")
+    sc = doc["safety_controller"].only("sensor_timeout", "settle_time", "heartbeat_rate")
     return NodeSettings(
         file=str(path),
         range_classifier=RangeClassifierSettings(near=near, close=close, reference_scans=scans,
                                                  reference_tolerance=positive(rc["reference_tolerance"])),
         safety_controller=SafetyControllerSettings(sensor_timeout=positive(sc["sensor_timeout"]),
-                                                   settle_time=sc["settle_time"].number()))
+                                                   settle_time=sc["settle_time"].number(),
+                                                   heartbeat_rate=positive(sc["heartbeat_rate"])))

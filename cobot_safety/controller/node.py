@@ -5,8 +5,9 @@ else (never the ground truth), turns them into the controller's observation
 with the bindings, lets cobot_safety.controller.layer respond (the sensor
 watchdog and the chosen policy), and publishes the response on the command
 channels and its risk state (every step: the devices' watchdogs listen to
-it).  It collects a step's messages and hands them over with the step's
-time; nothing below it knows about steps.
+it).  Live, it decides on every arriving message that changes the
+observation, publishes the risk state when it changes, and beats at
+``heartbeat_rate`` (the timer also notices a silent sensor on wall time).
 
 ``--controller FILE`` loads a policy table (default: the one shipped in
 config/controllers/default.json); ``none`` runs without a controller;
@@ -44,9 +45,9 @@ from cobot_safety.interface.convert import (
 )
 from cobot_safety.interface.topics import Device
 from cobot_safety.node_common import add_common, fill
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
-from cobot_safety.sim.spin import node_process
 
 
 def message_class(type_name: str) -> Any:
@@ -55,11 +56,13 @@ def message_class(type_name: str) -> Any:
     return getattr(importlib.import_module(f"{package}.msg"), name)
 
 
-class SafetyControllerNode(LockstepNode):
+class SafetyControllerNode(NodeCore):
     phase = Phase.CONTROL
 
-    def __init__(self, args: argparse.Namespace, name: str = "safety_controller") -> None:
-        super().__init__(name)
+    default_name = "safety_controller"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = ConfigFolder.shared(args.config)
         self.cell = setup.cell
         self.bindings = bind(self.cell)
@@ -88,6 +91,8 @@ class SafetyControllerNode(LockstepNode):
                                                   message_class(topic.type))
         self.risk = self.publisher(RiskState, setup.topic(Device.RISK_STATE))
         self.sensor_channels = {self.bindings[s].status.channel: s for s in self.layer.sensors}
+        self.heartbeat_rate = settings.heartbeat_rate
+        self.last_risk: dict[str, Any] | None = None
         self.started = False
         self.log: list[str] = []
         self.decision_wall_s: list[float] = []  # the decision itself: inputs to published requests
@@ -101,6 +106,11 @@ class SafetyControllerNode(LockstepNode):
         if mismatches:
             self.get_logger().warning(f"{ALLOW_FLAG}: {refusal(self.description, mismatches)}")
         self.get_logger().info(f"policy table {self.description}: {verified_figures(meta)}")
+
+    def live_timing(self) -> LiveTiming:
+        """Algorithm 2 on every arriving update; the timer is the risk state's heartbeat and
+        checks the sensors' silence on wall time."""
+        return LiveTiming(rate_hz=self.heartbeat_rate, on_arrival=True)
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         began = time.perf_counter()
@@ -117,6 +127,9 @@ class SafetyControllerNode(LockstepNode):
             self.layer.start(view)
             self.started = True
         reset = bool(inbox.all(self.t_reset))
+        if not step.heartbeat and not reset and all(self.layer.policy.view.get(v) == x for v, x in changes):
+            self.layer.watchdog.heard(heard, step.stamp_s)  # live: the sensors spoke, the observation is the same
+            return
         response = self.layer.respond(Arrivals(changes, heard, reset), step.stamp_s)
         stamp = self.stamp()
         reason = ",".join(response.actions) or ("; ".join(response.events) if response.events else "")
@@ -124,10 +137,13 @@ class SafetyControllerNode(LockstepNode):
             publisher, cls = self.commands[out.channel]
             publisher.publish(fill(cls(), stamp, **out.fields))
         # every phase the turn went through (a trace shows detection as well as mitigation), the last
-        # one also being the heartbeat that the devices' watchdogs wait for
+        # one also being the heartbeat that the devices' watchdogs wait for; a live arrival
+        # publishes only what changed, the live timer is the heartbeat
         for phases in [*response.trail[:-1], self.layer.phases]:
             fields = risk_state_fields(self.cell, phases, self.layer.safety_mode)
-            self.risk.publish(fill(RiskState(), stamp, **fields))
+            if step.heartbeat or fields != self.last_risk:
+                self.risk.publish(fill(RiskState(), stamp, **fields))
+            self.last_risk = fields
         if response.commands:
             self.decision_wall_s.append(time.perf_counter() - began)
             self.command_steps.append((step.step, time.monotonic()))
@@ -137,7 +153,7 @@ class SafetyControllerNode(LockstepNode):
                 self.get_logger().info(line)
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "controller": self.description, "sha256": self.sha256,
+        return {"controller": self.description, "sha256": self.sha256,
                 "unknown_observations": self.layer.policy.unknowns, "failsafe": self.layer.policy.failsafe, "log": self.log,
                 "decision_wall_s": self.decision_wall_s, "command_steps": self.command_steps}
 
@@ -157,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     try:
-        return node_process(build_parser(), SafetyControllerNode, argv)
+        return hosted_process(build_parser(), SafetyControllerNode, argv)
     except ModelMismatch as exc:
         print(f"safety_controller: error: {exc}", file=sys.stderr)
         return EXIT_MODEL_MISMATCH

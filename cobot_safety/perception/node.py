@@ -17,16 +17,18 @@ from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
 from cobot_safety.perception.core import RangeClassifier
 from cobot_safety.qos import DEVICE_QOS
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
-from cobot_safety.sim.spin import node_process
 
 
-class RangeClassifierNode(LockstepNode):
+class RangeClassifierNode(NodeCore):
     phase = Phase.PERCEPTION
 
-    def __init__(self, args: argparse.Namespace, name: str = "range_classifier") -> None:
-        super().__init__(name)
+    default_name = "range_classifier"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = ConfigFolder.shared(args.config)
         rc = setup.nodes.range_classifier
         self.core = RangeClassifier(rc.near, rc.close, rc.reference_scans, rc.reference_tolerance)
@@ -35,6 +37,9 @@ class RangeClassifierNode(LockstepNode):
         self.sensor_id = args.sensor_id
         self.last: int | None = None
         self.changed_steps: list[int] = []  # steps in which the classification changed (for the benchmarks)
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(on_arrival=True)  # every scan, as it comes
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         for scan in inbox.all(self.t_scan):
@@ -51,7 +56,7 @@ class RangeClassifierNode(LockstepNode):
                 self.changed_steps.append(step.step)
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "changed_steps": self.changed_steps}
+        return {"changed_steps": self.changed_steps}
 
 
 NODE = RangeClassifierNode
@@ -64,7 +69,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), RangeClassifierNode, argv)
+    return hosted_process(build_parser(), RangeClassifierNode, argv)
 
 
 if __name__ == "__main__":

@@ -2,7 +2,9 @@
 
 It is the recording member of the lockstep run: it runs last in every step,
 once every message that members published has arrived, so the bag holds all
-of them, stamped with the sim time they were published at.  Topics of
+of them, stamped with the sim time they were published at.  Live, it writes
+every message as it arrives, stamped with its ROS receive time (as ``ros2 bag
+record`` does), and at the end waits for the members' final counts.  Topics of
 non-members (a real device on the same domain) are found in the ROS graph
 once the run has started and recorded from then on, with the QoS their
 publishers offer (as ``ros2 bag record`` does: a best-effort driver is
@@ -28,19 +30,22 @@ from rosgraph_msgs.msg import Clock
 
 from cobot_safety.qos import offered_qos
 from cobot_safety.record.bags import typestore
-from cobot_safety.sim.member import PAYLOAD_QOS, LockstepNode, StepInfo, from_time_msg, sender_key
-from cobot_safety.sim.protocol import CLOCK_TOPIC, EVERYTHING, Phase
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.protocol import CLOCK_TOPIC, Phase
+from cobot_safety.sim.wire import PAYLOAD_QOS, from_time_msg, sender_key
 
 IGNORED_PREFIXES = ("/twin/", "/rosout", "/parameter_events")
 GRAPH_SCAN_S = 1.0
 
 
-class SnooperNode(LockstepNode):
+class SnooperNode(NodeCore):
     phase = Phase.RECORD
+    records_everything = True
+    default_name = "snooper"
 
-    def __init__(self, args: argparse.Namespace, name: str = "snooper") -> None:
-        super().__init__(name)
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         from rosbags.rosbag2 import StoragePlugin, Writer
 
         self.final_path = Path(args.bag)
@@ -67,17 +72,18 @@ class SnooperNode(LockstepNode):
         self.subscription(Clock, CLOCK_TOPIC, raw=True)
         self._connect(CLOCK_TOPIC, "rosgraph_msgs/msg/Clock")
         self.last_scan = 0.0
+        self.last_ns = 0
         self.snapshots = None
         if args.snapshots is not None:
             from cobot_safety.record.snapshots import Snapshots
 
             self.snapshots = Snapshots(args.snapshots, args.config)
 
-    def declared_subscriptions(self) -> list[str]:
-        return [EVERYTHING]
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(on_arrival=True)  # written as it arrives, at its receive time
 
-    def on_match(self, msg: Any) -> None:
-        for topic, kind, publishers in zip(msg.topics, msg.types, msg.publishers, strict=True):
+    def on_match(self, topics: list[tuple[str, str, int]]) -> None:
+        for topic, kind, publishers in topics:
             self._record(topic, kind, publishers > 1)
 
     def _record(self, topic: str, kind: str, several: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> None:
@@ -101,16 +107,16 @@ class SnooperNode(LockstepNode):
         self.connections[topic] = self.writer.add_connection(topic, kind, typestore=self.store)
         self.recorded.setdefault(topic, 0)
 
-    def poll(self) -> None:
-        super().poll()
+    def on_poll(self) -> None:
+        """The members' topics come first, from the match; then anything else in the graph."""
         now = time.monotonic()
-        if self._match is None or now - self.last_scan < GRAPH_SCAN_S or self.closed:
-            return  # the members' topics first, from the match; then anything else in the graph
+        if now - self.last_scan < GRAPH_SCAN_S or self.closed:
+            return
         self.last_scan = now
-        for topic, kinds in self.get_topic_names_and_types():
+        for topic, kinds in self.host.get_topic_names_and_types():
             if topic not in self.types and len(kinds) == 1 and kinds[0].count("/") == 2:
                 # not a member's topic: wait for its publishers, then take the QoS they offer
-                publishers = self.get_publishers_info_by_topic(topic)
+                publishers = self.host.get_publishers_info_by_topic(topic)
                 if not publishers:
                     continue
                 try:
@@ -118,10 +124,11 @@ class SnooperNode(LockstepNode):
                 except (ImportError, AttributeError, KeyError):
                     self.get_logger().warning(f"cannot record {topic}: unknown type {kinds[0]}")
 
-    def on_step(self, step: StepInfo, inbox: Any) -> None:
-        self._write(inbox, round(step.stamp_s * 1e9))
+    def on_step(self, step: StepInfo, inbox: Inbox) -> None:
+        self.last_ns = round(step.stamp_s * 1e9)
+        self._write(inbox, self.last_ns)
 
-    def _write(self, inbox: Any, stamp_ns: int) -> None:
+    def _write(self, inbox: Inbox, stamp_ns: int) -> None:
         # topic by topic in name order, each in its canonical order: the bag's order is the run's
         for topic, raw in sorted(inbox.everything(), key=lambda item: item[0]):
             if topic not in self.connections:
@@ -136,9 +143,9 @@ class SnooperNode(LockstepNode):
             if self.snapshots is not None:
                 self.snapshots.see(topic, self.types[topic], raw, ns)
 
-    def on_stop(self, inbox: Any) -> None:
-        self._write(inbox, round((self._last_stamp or 0.0) * 1e9))
-        self.expected = {t: n for t, n in self._gate.expected.items()}
+    def on_stop(self, inbox: Inbox, expected: dict[str, int]) -> None:
+        self._write(inbox, self.last_ns)
+        self.expected = dict(expected)
         self.close()
 
     def close(self) -> None:
@@ -157,12 +164,11 @@ class SnooperNode(LockstepNode):
                 "recorded": dict(sorted(self.recorded.items())), "published": dict(sorted(self.expected.items())),
                 "lost": self.lost(), "snapshots": self.snapshots.written if self.snapshots else []}
 
-    def destroy_node(self) -> None:
+    def on_destroy(self) -> None:
         if not self.closed:
             # the run ended without a STOP: keep what was recorded, under the partial name
             self.closed = True
             self.writer.close()
-        super().destroy_node()
 
 
 NODE = SnooperNode
@@ -179,7 +185,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), SnooperNode, argv)
+    return hosted_process(build_parser(), SnooperNode, argv)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from cobot_safety.run.graph import CLOCK, Node
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import RunPlan
 from cobot_safety.sim.clock_core import ClockState
+from cobot_safety.sim.hosting import add_host_options, make_hosted
 from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
 
 
@@ -25,8 +26,11 @@ def _make(node: Node) -> tuple[Any, Any]:
     module = importlib.import_module(node.module)
     parser = module.build_parser()
     parser.add_argument("--summary", default=None)
-    args = parser.parse_args(list(node.args))
-    return module.NODE(args, name=node.name), args
+    if node.name == CLOCK:
+        args = parser.parse_args(list(node.args))
+        return module.NODE(args, name=node.name), args
+    args = add_host_options(parser).parse_args(list(node.args))
+    return make_hosted(module.NODE, args, node.name), args
 
 
 def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFlag) -> RunOutcome:
@@ -45,9 +49,6 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
         for node in nodes:
             made[node.name] = _make(node)
         clock = made[CLOCK][0]
-        members = [n for name, (n, _) in made.items() if name != CLOCK]
-        for n in members:
-            n.declare()
         executor = EventsExecutor()
         for n, _ in made.values():
             executor.add_node(n)

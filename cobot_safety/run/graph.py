@@ -12,6 +12,7 @@ from pathlib import Path
 
 from cobot_safety.controller.provenance import ALLOW_FLAG
 from cobot_safety.node_common import SAFETY_CONTROLLER
+from cobot_safety.sim.hosting import LED_FLAG, LIVE_FLAG
 
 CLOCK = "clock"
 SNOOPER = "snooper"
@@ -60,6 +61,7 @@ class GraphOptions:
     process_status: str = "process/status"  # the process controller's status topic: it ends the run
     outside_members: list[str] = field(default_factory=list)  # nodes started elsewhere that join the lockstep run
     allow_model_mismatch: bool = False  # the controller runs a table synthesised from other model files
+    live: bool = False  # every node live on the ROS clock; the clock node only leads the start and the end
 
 
 def operator_node_name(person: str) -> str:
@@ -101,7 +103,11 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
         nodes.append(Node(name, module, tuple(args)))
     nodes = [n for n in nodes if n.name not in opts.without]
     members = [n.name for n in nodes] + list(opts.outside_members)
-    clock = Node(CLOCK, CLOCK_MODULE, ("--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",
-                                       "--sim-limit", f"{opts.sim_limit:g}", "--linger", f"{opts.linger:g}", "--until-cycle",
-                                       "--process-status", opts.process_status))
+    clock_args = ["--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",
+                  "--sim-limit", f"{opts.sim_limit:g}", "--linger", f"{opts.linger:g}", "--until-cycle",
+                  "--process-status", opts.process_status]
+    if opts.live:
+        clock_args.append(LIVE_FLAG)
+        nodes = [Node(n.name, n.module, (*n.args, LIVE_FLAG, LED_FLAG)) for n in nodes]
+    clock = Node(CLOCK, CLOCK_MODULE, tuple(clock_args))
     return [Node(n.name, n.module, (*n.args, "--summary", str(summaries / f"{n.name}.json"))) for n in [clock, *nodes]]

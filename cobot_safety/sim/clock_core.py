@@ -1,7 +1,11 @@
 """The lockstep clock as a pure state machine: acknowledgements in, clock messages out.
 
 States: collect the members' declarations, wait until their endpoints are
-matched, run the steps phase by phase, stop.  The node around it only moves
+matched, run the steps phase by phase, stop.  In a live run (``live``) the
+same machine leads without stepping: once everything is matched it says
+START, the members run on their own clocks, and at the end it says HALT to
+every member but the recorders, waits for their final counts, and then STOP
+to the recorders with those counts, so that the bag is complete.  The node around it only moves
 messages and tells it the wall time; so every rule (pacing, the end of the
 run, members that disappear) is tested without ROS.
 """
@@ -20,7 +24,8 @@ class ClockState(StrEnum):
 
     COLLECT = "collect"  # waiting for every member's declaration
     MATCH = "match"  # waiting until every member's endpoints are matched
-    RUN = "run"  # stepping, phase by phase
+    RUN = "run"  # stepping, phase by phase (live: the members run on their own)
+    HALT = "halt"  # live: waiting for the final counts of every member but the recorders
     STOP = "stop"  # waiting for the members' last acknowledgements
     DONE = "done"  # finished; nothing more happens
 
@@ -35,6 +40,7 @@ class ClockSettings:
     declare_timeout_s: float = 30.0
     match_timeout_s: float = 30.0
     stop_timeout_s: float = 20.0
+    live: bool = False  # lead a live run: no steps; sim_limit_s and linger_s are wall seconds
 
     def __post_init__(self) -> None:
         if not self.step_s > 0:
@@ -67,12 +73,22 @@ class SendStop:
 
 
 @dataclass(frozen=True)
+class SendStart:
+    """Live: every endpoint is matched; the members begin."""
+
+
+@dataclass(frozen=True)
+class SendHalt:
+    """Live: every member but the recorders stops publishing and reports its final counts."""
+
+
+@dataclass(frozen=True)
 class Finished:
     ok: bool
     reason: str
 
 
-Action = SendMatch | SendStep | SendStop | Finished
+Action = SendMatch | SendStep | SendStop | SendStart | SendHalt | Finished
 
 
 @dataclass
@@ -87,6 +103,8 @@ class ClockCore:
     waiting_for: set[str] = field(default_factory=set)
     stop_reason: str | None = None
     stop_at_step: int | None = None
+    stop_at_wall: float | None = None  # live: when the requested stop takes effect
+    now: float = 0.0  # the wall time of the last poll
     started_wall: float | None = None
     run_started_wall: float | None = None
     state_since: float | None = None
@@ -111,7 +129,7 @@ class ClockCore:
 
     def stopped(self, member: str, counts: dict[str, int]) -> None:
         self.counts.report(member, counts)
-        if self.state is ClockState.STOP:
+        if self.state in (ClockState.HALT, ClockState.STOP):
             self.waiting_for.discard(member)
 
     def request_stop(self, reason: str) -> None:
@@ -119,6 +137,7 @@ class ClockCore:
         if self.stop_reason is None:
             self.stop_reason = reason
             self.stop_at_step = self.step + round(self.settings.linger_s / self.settings.step_s)
+            self.stop_at_wall = self.now + self.settings.linger_s
 
     def drop(self, member: str, reason: str) -> None:
         """A member is gone (its process died or it stopped answering): run on without it."""
@@ -136,6 +155,9 @@ class ClockCore:
 
     @property
     def sim_time_s(self) -> float:
+        """The run's time: sim time; live, wall seconds since START."""
+        if self.settings.live:
+            return 0.0 if self.run_started_wall is None else self.now - self.run_started_wall
         return self.step * self.settings.step_s
 
     def live_members(self, phase: Phase | None = None) -> set[str]:
@@ -148,6 +170,7 @@ class ClockCore:
         """Advance as far as the acknowledgements allow."""
         if self.started_wall is None:
             self.started_wall = self.state_since = now
+        self.now = now
         out: list[Action] = []
         while True:
             action = self._advance(now)
@@ -185,7 +208,17 @@ class ClockCore:
                 return None
             self._enter(ClockState.RUN, now)
             self.run_started_wall = now
+            if self.settings.live:
+                return SendStart()
             return self._start_phase(0)
+        if self.state is ClockState.RUN and self.settings.live:
+            return self._live_run(now)
+        if self.state is ClockState.HALT:
+            if self.waiting_for and waited <= self.settings.stop_timeout_s:
+                return None
+            if self.waiting_for:
+                self.log.append(f"no final counts from {', '.join(sorted(self.waiting_for))}")
+            return self._stop(now, recorders_only=True)
         if self.state is ClockState.RUN:
             if self.waiting_for:
                 return None
@@ -223,7 +256,23 @@ class ClockCore:
         self.waiting_for = self.live_members(phase)
         return SendStep(self.step, phase, self.sim_time_s, self.counts.totals(), index == 0)
 
-    def _stop(self, now: float) -> SendStop:
-        self.waiting_for = self.live_members()
+    def _live_run(self, now: float) -> SendHalt | None:
+        if self.stop_at_wall is not None and now >= self.stop_at_wall:
+            return self._halt(now)
+        if self.sim_time_s > self.settings.sim_limit_s:
+            self.stop_reason = self.stop_reason or f"time limit of {self.settings.sim_limit_s:g} s"
+            return self._halt(now)
+        return None
+
+    def _halt(self, now: float) -> SendHalt:
+        assert self.plan is not None
+        self.waiting_for = {m for m in self.live_members() if not self.plan.declarations[m].records_everything}
+        self._enter(ClockState.HALT, now)
+        return SendHalt()
+
+    def _stop(self, now: float, recorders_only: bool = False) -> SendStop:
+        assert self.plan is not None
+        members = self.live_members()
+        self.waiting_for = {m for m in members if self.plan.declarations[m].records_everything} if recorders_only else members
         self._enter(ClockState.STOP, now)
         return SendStop(self.counts.totals())

@@ -1,7 +1,9 @@
 """The clock node: publishes /clock and drives the lockstep run (cobot_safety.sim.clock_core).
 
 It ends the run when the process controller reports a completed cycle (with
-``--until-cycle``) or when the sim-time limit passes.  A member whose node
+``--until-cycle``) or when the sim-time limit passes.  With ``--live`` it
+leads a live run instead: no /clock and no steps, only the start once every
+endpoint is matched and the staged end (the limits are then wall seconds).  A member whose node
 disappears from the ROS graph, or that stops answering, leaves the run: the
 others go on, so that a killed node shows what the cell does without it.
 """
@@ -27,11 +29,12 @@ from cobot_safety.sim.clock_core import (
     ClockSettings,
     ClockState,
     Finished,
+    SendHalt,
     SendMatch,
+    SendStart,
     SendStep,
     SendStop,
 )
-from cobot_safety.sim.member import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, to_time_msg
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CLOCK_TOPIC,
@@ -42,6 +45,7 @@ from cobot_safety.sim.protocol import (
     step_topic,
 )
 from cobot_safety.sim.spin import StopFlag, flush, spin, write_summary
+from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, to_time_msg
 
 GRAPH_CHECK_AFTER_S = 0.5  # waiting this long for an ack: look whether the member still exists
 SILENT_MEMBER_S = 30.0  # no ack for this long although the node exists: it has hung
@@ -51,7 +55,7 @@ class ClockNode(Node):
     def __init__(self, args: argparse.Namespace, name: str = "clock") -> None:
         super().__init__(name)
         members = tuple(m for m in args.members.split(",") if m)
-        self.core = ClockCore(ClockSettings(members, args.step, args.rate, args.sim_limit, args.linger))
+        self.core = ClockCore(ClockSettings(members, args.step, args.rate, args.sim_limit, args.linger, live=args.live))
         self.core.inputs_complete = self._inputs_complete
         self._clock = self.create_publisher(Clock, CLOCK_TOPIC, PAYLOAD_QOS)
         self._control = self.create_publisher(SimStep, CONTROL_TOPIC, LATCHED_QOS)
@@ -111,7 +115,7 @@ class ClockNode(Node):
         after = (self.core.state, self.core.step, self.core.phase_index, len(self.core.waiting_for))
         if after != before:
             self._waiting_since = now
-        elif self.core.waiting_for and self.core.state in (ClockState.RUN, ClockState.STOP):
+        elif self.core.waiting_for and self.core.state in (ClockState.RUN, ClockState.HALT, ClockState.STOP):
             self._check_members(now)
 
     def _act(self, action: Any, now: float) -> None:
@@ -140,6 +144,13 @@ class ClockNode(Node):
             msg.counts = list(totals.values())
             self._steps[action.phase].publish(msg)
             self._current, self._phase_started = action, now
+        elif isinstance(action, SendStart):
+            self.run_wall_started = now
+            self._control.publish(SimStep(kind=int(StepKind.START)))
+            self.get_logger().info("every endpoint matched: the live run starts")
+        elif isinstance(action, SendHalt):
+            self._control.publish(SimStep(kind=int(StepKind.HALT)))
+            self.get_logger().info(f"halting at {self.core.sim_time_s:.2f} s: {self.core.stop_reason}")
         elif isinstance(action, SendStop):
             self.run_wall_ended = now
             msg = SimStep(kind=int(StepKind.STOP), step=self.core.step)
@@ -197,6 +208,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--linger", type=float, default=0.5, help="simulated seconds to run on after the cycle completes")
     parser.add_argument("--until-cycle", action="store_true", help="end the run when the production cycle completes")
     parser.add_argument("--process-status", default="process/status", help="topic of the process controller's status")
+    parser.add_argument("--live", action="store_true",
+                        help="lead a live run: no /clock, no steps; the limits are wall seconds")
     return parser
 
 

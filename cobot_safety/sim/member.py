@@ -1,94 +1,59 @@
-"""A ROS 2 node that takes part in the lockstep run (the rclpy side of cobot_safety.sim.protocol).
+"""The lockstep host: runs a node's core as a member of the lockstep run (the rclpy side of
+cobot_safety.sim.protocol).
 
 A member declares its phase and endpoints, waits until they are matched, and
-then runs its phase of every step once the clock says so and every message
-published before it has arrived.  Incoming messages are buffered per topic
-and handed to ``on_step`` in a canonical order (topic, then the sort key of
-the subscription, then arrival), so the node sees the same inputs in the
-same order whatever the delivery order of DDS was.  Its outgoing messages
-are counted, and the counts go back to the clock with every acknowledgement.
+then runs its core's phase of every step once the clock says so and every
+message published before it has arrived.  Incoming messages are buffered per
+topic and handed to the core's ``on_step`` in a canonical order (topic, then
+the sort key of the subscription, then arrival), so the core sees the same
+inputs in the same order whatever the delivery order of DDS was.  Its
+outgoing messages are counted, and the counts go back to the clock with
+every acknowledgement.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 from builtin_interfaces.msg import Time as TimeMsg
 from cobot_msgs.msg import SimStep, StepAck
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import QoSProfile
 from rclpy.time import Time
 
 from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.qos import incompatible_qos_logged
+from cobot_safety.sim.core import Inbox, NodeCore, StepInfo
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
+    EVERYTHING,
     InputGate,
     Phase,
     step_topic,
 )
-
-# Payload topics: reliable, and deep enough for any one step's traffic (the steps bound it).
-PAYLOAD_QOS = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
-# Handshake topics: late joiners still get what was said before they came.
-LATCHED_QOS = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                         history=HistoryPolicy.KEEP_LAST)
-STEP_QOS = QoSProfile(depth=20, reliability=ReliabilityPolicy.RELIABLE)
+from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, from_time_msg, to_time_msg
 
 
-def to_time_msg(seconds: float) -> TimeMsg:
-    ns = round(seconds * 1e9)
-    return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-
-
-def from_time_msg(stamp: Any) -> float:
-    return stamp.sec + stamp.nanosec * 1e-9
-
-
-def sender_key(msg: Any) -> tuple[int, int, str]:
-    """Sort key for topics with several publishers: the step, then who sent it (within one
-    sender the arrival order is kept, the sort being stable).  The sender is the field that
-    names it in the cell's messages: actor_id, requester, or the header's frame_id."""
-    who = getattr(msg, "actor_id", "") or getattr(msg, "requester", "") or msg.header.frame_id
-    return (msg.header.stamp.sec, msg.header.stamp.nanosec, who)
-
-
-@dataclass(frozen=True)
-class StepInfo:
-    step: int
-    stamp_s: float
-    dt_s: float  # simulated time since the previous step (0 for the first)
-
-
-class Inbox:
-    """The messages that arrived since the member's last phase, in canonical order."""
-
-    def __init__(self, order: list[str], items: dict[str, list[Any]]) -> None:
-        self._order = order
-        self._items = items
-
-    def all(self, topic: str) -> list[Any]:
-        return self._items.get(topic, [])
-
-    def latest(self, topic: str) -> Any | None:
-        items = self._items.get(topic)
-        return items[-1] if items else None
-
-    def everything(self) -> list[tuple[str, Any]]:
-        return [(t, m) for t in self._order for m in self._items.get(t, [])]
+def type_name(msg_type: Any) -> str:
+    """'pkg/msg/Name' of an rclpy message class."""
+    module = msg_type.__module__.split(".")[0]
+    return f"{module}/msg/{msg_type.__name__}"
 
 
 class CountingPublisher:
     """A publisher whose messages the clock learns about."""
 
-    def __init__(self, member: "LockstepNode", publisher: Any) -> None:
-        self._member, self._pub = member, publisher
+    def __init__(self, publisher: Any) -> None:
+        self._pub = publisher
         self.topic = publisher.topic_name
         self.count = 0
+
+    @property
+    def msg_type(self) -> Any:
+        return self._pub.msg_type
 
     def publish(self, msg: Any) -> None:
         self._pub.publish(msg)
@@ -98,15 +63,14 @@ class CountingPublisher:
         return self._pub.get_subscription_count()
 
 
-class LockstepNode(Node):
-    """Base class of every node of the twin.  Subclasses create endpoints with
-    ``publisher``/``subscription`` in their constructor, call ``declare()`` at its end,
-    and implement ``on_step``."""
+class LockstepHost(Node):
+    """Hosts one core in the lockstep run.  ``attach`` the core once it has created its
+    endpoints, then ``declare()``."""
 
-    phase: Phase = Phase.CONTROL
-
-    def __init__(self, name: str, **kwargs: Any) -> None:
+    def __init__(self, name: str, phase: Phase, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
+        self.phase = phase
+        self.core: NodeCore | None = None
         self._counted: dict[str, CountingPublisher] = {}
         self._buffered_subs: dict[str, Any] = {}
         self._sort_keys: dict[str, Callable[[Any], Any] | None] = {}
@@ -130,7 +94,7 @@ class LockstepNode(Node):
 
     # ------------------------------------------------------------ endpoints
     def publisher(self, msg_type: Any, topic: str) -> CountingPublisher:
-        pub = CountingPublisher(self, self.create_publisher(msg_type, topic, PAYLOAD_QOS))
+        pub = CountingPublisher(self.create_publisher(msg_type, topic, PAYLOAD_QOS))
         self._counted[pub.topic] = pub
         return pub
 
@@ -156,22 +120,21 @@ class LockstepNode(Node):
         self._sort_keys[sub.topic_name] = sort_key
         return sub.topic_name
 
+    def attach(self, core: NodeCore) -> None:
+        self.core = core
+
     def declared_subscriptions(self) -> list[str]:
-        return list(self._buffered_subs)
+        assert self.core is not None
+        return [EVERYTHING] if self.core.records_everything else list(self._buffered_subs)
 
     def declare(self) -> None:
         """Tell the clock who we are; call after every endpoint exists."""
         ack = self._new_ack(AckKind.DECLARE)
         ack.phase = int(self.phase)
         ack.topics = list(self._counted)
-        ack.types = [self._type_name(p._pub.msg_type) for p in self._counted.values()]
+        ack.types = [type_name(p.msg_type) for p in self._counted.values()]
         ack.subscriptions = self.declared_subscriptions()
         self._ack.publish(ack)
-
-    @staticmethod
-    def _type_name(msg_type: Any) -> str:
-        module = msg_type.__module__.split(".")[0]
-        return f"{module}/msg/{msg_type.__name__}"
 
     # ------------------------------------------------------------ the protocol
     def _new_ack(self, kind: AckKind) -> StepAck:
@@ -200,7 +163,8 @@ class LockstepNode(Node):
         if self._stopping is None or self._gate.missing():
             return
         self._stopping = None
-        self.on_stop(self._take_inbox())
+        assert self.core is not None
+        self.core.on_stop(self._take_inbox(), dict(self._gate.expected))
         ack = self._counts(self._new_ack(AckKind.STOPPED))
         ack.header.stamp = to_time_msg(self._last_stamp or 0.0)
         self._ack.publish(ack)
@@ -208,11 +172,16 @@ class LockstepNode(Node):
         self.finished = True
 
     def on_match(self, msg: SimStep) -> None:
-        """Hook for members that subscribe to what the match message lists (the recorder)."""
+        assert self.core is not None
+        self.core.on_match(list(zip(msg.topics, msg.types, msg.publishers, strict=True)))
 
     def poll(self) -> None:
         """Called from the spin loop: acknowledge the match once every endpoint is matched."""
-        if self._match is None or self._matched_sent:
+        if self._match is None:
+            return
+        if self.core is not None and not self.finished:
+            self.core.on_poll()
+        if self._matched_sent:
             return
         msg = self._match
         subs = dict(zip(msg.topics, msg.counts, strict=True))
@@ -247,7 +216,8 @@ class LockstepNode(Node):
         self._last_stamp = stamp
         inbox = self._take_inbox()
         started = time.monotonic()
-        self.on_step(info, inbox)
+        assert self.core is not None
+        self.core.on_step(info, inbox)
         self.timeline.append((info.step, started, time.monotonic()))
         self.steps_run += 1
         ack = self._counts(self._new_ack(AckKind.DONE))
@@ -268,19 +238,17 @@ class LockstepNode(Node):
         """The current step's sim time, for message headers."""
         return to_time_msg(self._last_stamp or 0.0)
 
-    # ------------------------------------------------------------ for subclasses
-    def on_step(self, step: StepInfo, inbox: Inbox) -> None:
-        raise NotImplementedError
-
-    def on_stop(self, inbox: Inbox) -> None:
-        """The run is over (``inbox``: what arrived after the last phase): write what must be written."""
-
     def flush_publishers(self) -> list[Any]:
         """Publishers whose last messages must reach their peers before the process ends."""
         return [self._ack]
 
+    def destroy_node(self) -> None:
+        if self.core is not None:
+            self.core.on_destroy()
+        super().destroy_node()
+
     def summary(self) -> dict[str, Any]:
-        return {"node": self.get_name(), "steps": self.steps_run, "stopped_cleanly": self.stopped_cleanly,
+        mine = {"node": self.get_name(), "steps": self.steps_run, "stopped_cleanly": self.stopped_cleanly,
                 "published": {t: p.count for t, p in self._counted.items()},
                 "received": dict(self._gate.received), "timeline": self.timeline}
-
+        return {**mine, **(self.core.summary() if self.core is not None else {})}

@@ -19,10 +19,11 @@ from cobot_safety.encodings import NotificationChannel, NotificationSignal, Regi
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.model.expr import evaluate
 from cobot_safety.node_common import add_common, fill
-from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.wire import sender_key
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.human import JOINTS
 from cobot_twin.core.operator import OperatorInputs, OperatorTwin
@@ -49,11 +50,13 @@ def parse_constants(text: str | None) -> dict[str, float]:
     return out
 
 
-class OperatorNode(LockstepNode):
+class OperatorNode(NodeCore):
     phase = Phase.HUMANS
 
-    def __init__(self, args: argparse.Namespace, name: str = "operator") -> None:
-        super().__init__(name)
+    default_name = "operator"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = TwinFolder.shared(args.config)
         scenario = load_scenario(scenario_path(args.scenario, setup.scenarios), setup.geometry,
                                  set(setup.cell.process.constants))
@@ -81,6 +84,9 @@ class OperatorNode(LockstepNode):
         self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))
         self.first = True
         self.log: list[str] = []
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=self.setup.twin.live_rates["operator"])
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         robot = inbox.latest(self.t_robot)
@@ -114,7 +120,7 @@ class OperatorNode(LockstepNode):
         self.first = False
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "person": self.person, "done": self.state.done, "step": self.state.step,
+        return {"person": self.person, "done": self.state.done, "step": self.state.step,
                 "region": self.state.region.name, "decisions": self.log}
 
 
@@ -131,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), OperatorNode, argv)
+    return hosted_process(build_parser(), OperatorNode, argv)
 
 
 if __name__ == "__main__":

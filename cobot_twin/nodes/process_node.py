@@ -23,21 +23,24 @@ from cobot_safety.interface.convert import model_initial
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
 from cobot_safety.qos import DEVICE_QOS
-from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.wire import sender_key
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.process import ProcessController, ProcessInputs, load_skills
 
 STANDSTILL = 1e-3  # rad/s
 
 
-class ProcessControllerNode(LockstepNode):
+class ProcessControllerNode(NodeCore):
     phase = Phase.CONTROL
 
-    def __init__(self, args: argparse.Namespace, name: str = "process_controller") -> None:
-        super().__init__(name)
+    default_name = "process_controller"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = TwinFolder.shared(args.config)
         self.core = ProcessController(setup.cell, setup.geometry, load_skills(setup.cell, setup.geometry,
                                                                               setup.skills_file),
@@ -58,6 +61,9 @@ class ProcessControllerNode(LockstepNode):
         self.joint_names = list(setup.geometry.robot.joints)
         self.first = True
         self.log: list[str] = []
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=self.setup.twin.live_rates["process_controller"])
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         robot, welder, mode = inbox.latest(self.t_robot), inbox.latest(self.t_welder), inbox.latest(self.t_mode)
@@ -98,7 +104,7 @@ class ProcessControllerNode(LockstepNode):
         self.first = False
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "cycles": self.state.cycles, "action": self.state.action, "log": self.log,
+        return {"cycles": self.state.cycles, "action": self.state.action, "log": self.log,
                 "values": dict(self.state.values)}
 
 
@@ -110,7 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), ProcessControllerNode, argv)
+    return hosted_process(build_parser(), ProcessControllerNode, argv)
 
 
 if __name__ == "__main__":

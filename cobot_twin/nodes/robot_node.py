@@ -29,10 +29,11 @@ from trajectory_msgs.msg import JointTrajectory
 from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
-from cobot_safety.sim.member import LockstepNode, StepInfo, from_time_msg, sender_key
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.wire import from_time_msg, sender_key
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.robot import RobotInputs, RobotOutputs, RobotTwin
 from cobot_twin.core.scene import Scene
@@ -41,11 +42,13 @@ NOTIFY = {Channel.CELL_NOTIFICATION_REQUEST: NotificationChannel.CELL,
           Channel.WORKBENCH_NOTIFICATION_REQUEST: NotificationChannel.WORKBENCH}
 
 
-class RobotNode(LockstepNode):
+class RobotNode(NodeCore):
     phase = Phase.MACHINES
 
-    def __init__(self, args: argparse.Namespace, name: str = "robot") -> None:
-        super().__init__(name)
+    default_name = "robot"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = TwinFolder.shared(args.config)
         self.safety_requester = args.safety_requester
         self.scene = Scene(setup.geometry)
@@ -78,6 +81,9 @@ class RobotNode(LockstepNode):
             "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key),
         }
         self.first = True
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=self.setup.twin.live_rates["robot"])
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         topic = self.topic_of
@@ -152,7 +158,7 @@ class RobotNode(LockstepNode):
         return factors["contact_at_bench"] if self.setup.geometry.human.bench.contains(hand) else factors["contact_in_cell"]
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "mode": self.state.mode.name, "scaling": self.state.scaling,
+        return {"mode": self.state.mode.name, "scaling": self.state.scaling,
                 "watchdog_tripped": self.state.watchdog_tripped, "q": list(self.state.q)}
 
 
@@ -167,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), RobotNode, argv)
+    return hosted_process(build_parser(), RobotNode, argv)
 
 
 if __name__ == "__main__":

@@ -16,27 +16,31 @@ from sensor_msgs.msg import JointState, LaserScan
 
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
-from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.wire import sender_key
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.human import JOINTS as HUMAN_JOINTS
 from cobot_twin.core.scene import Scene
 from cobot_twin.core.sensors import LaserScanner, LightBarrier
 
 
-class _SensorNode(LockstepNode):
+class _SensorNode(NodeCore):
     phase = Phase.SENSORS
 
-    def __init__(self, args: argparse.Namespace, name: str) -> None:
-        super().__init__(name)
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = TwinFolder.shared(args.config)
         self.scene = Scene(self.setup.geometry)
         self.silence_at = args.silence_at
         self.rng = node_rng(args.seed, self.get_name())
         self.t_joints = self.subscription(JointState, self.setup.topic(Device.JOINT_STATES))
         self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=sender_key)
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=self.setup.twin.live_rates[self.default_name])
 
     def _pose_scene(self, inbox: Any) -> None:
         joints = inbox.latest(self.t_joints)
@@ -51,8 +55,10 @@ class _SensorNode(LockstepNode):
 
 
 class LaserScannerNode(_SensorNode):
-    def __init__(self, args: argparse.Namespace, name: str = "laser_scanner") -> None:
-        super().__init__(args, name)
+    default_name = "laser_scanner"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(args, host)
         self.scanner = LaserScanner(self.setup.geometry, self.scene)
         self.scan = self.publisher(LaserScan, self.setup.topic(Device.SCAN))
 
@@ -60,7 +66,7 @@ class LaserScannerNode(_SensorNode):
         self._pose_scene(inbox)
         if self.silent(step):
             return
-        s = self.scanner.scan(max(step.dt_s, self.setup.twin.step), self.rng)
+        s = self.scanner.scan(step.dt_s if step.dt_s > 0 else self.setup.twin.step, self.rng)
         msg = fill(LaserScan(), self.stamp(), angle_min=s.angle_min, angle_max=s.angle_max, angle_increment=s.angle_increment,
                    time_increment=s.scan_time / len(s.ranges), scan_time=s.scan_time, range_min=s.range_min,
                    range_max=s.range_max, ranges=s.ranges.tolist())
@@ -69,8 +75,10 @@ class LaserScannerNode(_SensorNode):
 
 
 class LightBarrierNode(_SensorNode):
-    def __init__(self, args: argparse.Namespace, name: str = "light_barrier") -> None:
-        super().__init__(args, name)
+    default_name = "light_barrier"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(args, host)
         self.barrier = LightBarrier(self.setup.geometry, self.scene)
         self.gate = self.publisher(LightGateTrigger, self.setup.topic(Channel.LIGHT_BARRIER))
         self.last: tuple[int, int] | None = None
@@ -91,7 +99,7 @@ class LightBarrierNode(_SensorNode):
             self.last, self.last_sent = state, step.stamp_s
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "changed_steps": self.changed_steps}
+        return {"changed_steps": self.changed_steps}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -101,8 +109,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def laser_main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), LaserScannerNode, argv)
+    return hosted_process(build_parser(), LaserScannerNode, argv)
 
 
 def barrier_main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), LightBarrierNode, argv)
+    return hosted_process(build_parser(), LightBarrierNode, argv)

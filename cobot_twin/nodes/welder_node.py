@@ -19,20 +19,23 @@ from std_msgs.msg import Bool
 from cobot_safety.encodings import AccidentKind, Activity, Region, WorkpieceAction, WorkpiecePlace
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
-from cobot_safety.sim.member import LockstepNode, StepInfo, sender_key
+from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
-from cobot_safety.sim.spin import node_process
+from cobot_safety.sim.wire import sender_key
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scene import Scene
 from cobot_twin.core.welder import WelderInputs, WelderState, WelderTwin
 
 
-class WelderNode(LockstepNode):
+class WelderNode(NodeCore):
     phase = Phase.MACHINES
 
-    def __init__(self, args: argparse.Namespace, name: str = "welder") -> None:
-        super().__init__(name)
+    default_name = "welder"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         self.setup = setup = TwinFolder.shared(args.config)
         self.safety_requester = args.safety_requester
         self.core = WelderTwin(setup.geometry, setup.twin, Scene(setup.geometry, robot=False))
@@ -51,6 +54,9 @@ class WelderNode(LockstepNode):
         self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
         self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key)
         self.first = True
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=self.setup.twin.live_rates["welder"])
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         requests = inbox.all(self.t_request)
@@ -82,7 +88,7 @@ class WelderNode(LockstepNode):
         self.first = False
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "activity": self.state.activity.name, "progress": self.state.progress,
+        return {"activity": self.state.activity.name, "progress": self.state.progress,
                 "welded": self.state.part_welded}
 
 
@@ -96,7 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return node_process(build_parser(), WelderNode, argv)
+    return hosted_process(build_parser(), WelderNode, argv)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,8 @@
 uint8 MATCH=0  # wait until every endpoint is matched as listed, then acknowledge MATCHED
 uint8 STEP=1   # run this phase of this step, then acknowledge DONE
 uint8 STOP=2   # the run is over: finish, then acknowledge STOPPED
+uint8 START=3  # live run: every endpoint is matched, begin (no steps follow)
+uint8 HALT=4   # live run: stop publishing and acknowledge STOPPED with the final counts
 
 std_msgs/Header header
 
@@ -12,7 +14,7 @@ uint8 kind
 uint64 step
 uint8 phase
 
-# STEP and STOP: messages published by members so far on each topic (cumulative).
+# STEP and STOP (live: STOP goes to the recorder after HALT): messages published by members so far on each topic (cumulative).
 # MATCH: for each topic, the member subscriptions a publisher must see matched.
 string[] topics
 uint64[] counts

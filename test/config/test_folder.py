@@ -29,7 +29,7 @@ def test_the_deployed_nodes_settings_load() -> None:
     settings = ConfigFolder(CONFIG).nodes
     assert (settings.range_classifier.near, settings.range_classifier.close) == (2.0, 0.5)
     assert settings.range_classifier.reference_scans == 3
-    assert (settings.safety_controller.sensor_timeout, settings.safety_controller.settle_time) == (0.5, 3.0)
+    assert (settings.safety_controller.sensor_timeout, settings.safety_controller.settle_time) == (0.6, 3.0)
 
 
 @pytest.mark.parametrize(("old", "new", "message"), [

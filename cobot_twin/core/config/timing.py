@@ -1,5 +1,5 @@
-"""config/twin.yaml, the twin's timing: the step, the run's limits, and how fast the robot,
-the welder, the light barrier and the operators act.
+"""config/twin.yaml, the twin's timing: the step, the run's limits, how fast the robot,
+the welder, the light barrier and the operators act, and each twin's rate in a live run.
 
 The deployed nodes' settings (range classifier, safety controller) are not here but in
 nodes.yaml (cobot_safety.config.nodes): a real cell has them and no twin.
@@ -12,6 +12,8 @@ from pathlib import Path
 
 from cobot_safety.config.fields import positive
 from cobot_safety.model.source import load_yaml
+
+LIVE_NODES = ("robot", "welder", "laser_scanner", "light_barrier", "operator", "process_controller")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -32,14 +34,16 @@ class TwinConfig:
     speed_jitter: float
     reach_time: float
     reset_delay: float
+    live_rates: dict[str, float]  # node kind -> Hz of its timer in a live run
 
 
 def load_twin_config(path: Path) -> TwinConfig:
     doc = load_yaml(path)
-    doc.header("cobot-twin", "step", "sim_limit", "linger", "robot", "welder", "light_barrier", "operator")
+    doc.header("cobot-twin", "step", "sim_limit", "linger", "robot", "welder", "light_barrier", "operator", "live")
     r = doc["robot"].only("substeps", "joint_speed", "scaling_rate", "restart_time", "watchdog")
     w = doc["welder"].only("weld_time", "watchdog")
     op = doc["operator"].only("walk_speed", "speed_jitter", "reach_time", "reset_delay")
+    live = doc["live"].only(*LIVE_NODES)
     substeps = r["substeps"].integer()
     if substeps < 1:
         raise r["substeps"].fail("an integer >= 1", repr(substeps))
@@ -50,4 +54,5 @@ def load_twin_config(path: Path) -> TwinConfig:
         weld_time=positive(w["weld_time"]), welder_watchdog=positive(w["watchdog"]),
         barrier_heartbeat=positive(doc["light_barrier"].only("heartbeat")["heartbeat"]),
         walk_speed=positive(op["walk_speed"]), speed_jitter=op["speed_jitter"].number(),
-        reach_time=positive(op["reach_time"]), reset_delay=op["reset_delay"].number())
+        reach_time=positive(op["reach_time"]), reset_delay=op["reset_delay"].number(),
+        live_rates={kind: positive(live[kind]) for kind in LIVE_NODES})

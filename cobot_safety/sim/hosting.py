@@ -1,0 +1,74 @@
+"""Putting a core into its host: lockstep (the default) or live (``--live``).
+
+One function builds the node for a process of its own and for a composed
+run alike, so a node's command line means the same wherever it runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.sim.core import NodeCore
+from cobot_safety.sim.spin import StopFlag, flush, spin, write_summary
+
+LIVE_FLAG = "--live"
+LED_FLAG = "--live-lead"
+
+
+def add_host_options(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    parser.add_argument(LIVE_FLAG, action="store_true",
+                        help="run live on the ROS clock (default: a member of the lockstep run)")
+    parser.add_argument(LED_FLAG, action="store_true",
+                        help="live: declare to a lead and wait for its start (run_graph --live does this)")
+    return parser
+
+
+def make_hosted(core_class: type[NodeCore], args: argparse.Namespace, name: str | None = None) -> Any:
+    """The host node with its core attached, ready to spin (declared, or started)."""
+    from cobot_safety.sim.live import LiveHost
+    from cobot_safety.sim.member import LockstepHost
+
+    name = name or core_class.default_name
+    host = LiveHost(name, led=args.live_lead) if args.live else LockstepHost(name, core_class.phase)
+    try:
+        host.attach(core_class(args, host))
+    except BaseException:
+        host.destroy_node()
+        raise
+    if args.live and not args.live_lead:
+        host.start()
+    else:
+        host.declare()
+    return host
+
+
+def hosted_process(parser: argparse.ArgumentParser, core_class: type[NodeCore], argv: list[str] | None = None) -> int:
+    """The main of a node process: parse, init rclpy without its signal handlers, spin, summarise."""
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+    from rclpy.utilities import remove_ros_args
+
+    full = list(sys.argv if argv is None else [sys.argv[0], *argv])
+    add_host_options(parser)
+    parser.add_argument("--summary", type=Path, default=None, help="write a JSON summary of the node's run here")
+    args = parser.parse_args(remove_ros_args(full)[1:])
+    stop = StopFlag()
+    stop.install()
+    rclpy.init(args=full, signal_handler_options=SignalHandlerOptions.NO)
+    host = None
+    try:
+        host = make_hosted(core_class, args)
+        spin([host], stop)
+        if hasattr(host, "close"):
+            host.close()
+        flush(host.flush_publishers())
+    finally:
+        if host is not None:
+            if args.summary is not None:
+                write_summary(args.summary, host.summary())
+            host.destroy_node()
+        rclpy.try_shutdown()
+    return 0
