@@ -14,16 +14,17 @@ from typing import Any
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import LaserScan
 
-from cobot_safety.sim.member import LockstepNode, StepInfo
+from cobot_safety.sim.core import NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
-from cobot_safety.sim.spin import node_process
 
 
-class ScanReplay(LockstepNode):
+class ScanReplay(NodeCore):
     phase = Phase.SENSORS
+    default_name = "scan_replay"
 
-    def __init__(self, args: argparse.Namespace, name: str = "scan_replay") -> None:
-        super().__init__(name)
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
         from rosbags.rosbag2 import Reader
 
         self.scans: dict[int, bytes] = {}
@@ -41,11 +42,11 @@ class ScanReplay(LockstepNode):
             self.replayed += 1
 
     def summary(self) -> dict[str, Any]:
-        return {**super().summary(), "replayed": self.replayed, "available": len(self.scans)}
+        return {"replayed": self.replayed, "available": len(self.scans)}
 
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--bag", required=True)
     parser.add_argument("--topic", default="scan")
-    raise SystemExit(node_process(parser, ScanReplay))
+    raise SystemExit(hosted_process(parser, ScanReplay))
