@@ -1,0 +1,84 @@
+"""run_graph --live: the same nodes, event-driven on the ROS clock, in wall time.
+
+Short runs (--sim-limit is wall seconds live): the first factor of U comes
+within seconds.  The whole cycle live, separate and composed, is measured by
+test/benchmarks/bench_live_run.py.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import time
+from pathlib import Path
+
+from live_run import LiveRun, log_times
+
+from cobot_safety.config.folder import ConfigFolder
+from cobot_safety.encodings import SafetyMode
+from cobot_safety.interface.topics import Channel, Device
+from cobot_twin.core.config.folder import TwinFolder
+
+FOLDER = ConfigFolder.installed()
+TWIN = TwinFolder.installed().twin
+RISK = "/" + FOLDER.topic(Device.RISK_STATE)
+MODE_REQUEST = "/" + FOLDER.topic(Channel.MODE_REQUEST)
+SCAN = "/" + FOLDER.topic(Device.SCAN)
+SENSOR_TIMEOUT = FOLDER.nodes.safety_controller.sensor_timeout
+HEARTBEAT_S = 1.0 / FOLDER.nodes.safety_controller.heartbeat_rate
+MARGIN_S = 0.1  # the issue's bound: the timeout plus this
+
+
+def test_a_live_run_decides_on_arrival_and_beats(tmp_path: Path, ros_child_env, ros_domain) -> None:
+    """Composed, 8 s of wall time: the first factor is activated and mitigated, nothing is lost,
+    every stamp is ROS time, and the risk state beats on wall time between the decisions."""
+    bag, kept = tmp_path / "bag", tmp_path / "nodes"
+    before = time.time()
+    run = LiveRun("--compose", "--sim-limit", "8", "--bag", str(bag), "--keep-summaries", str(kept),
+                  "--domain-id", str(ros_domain), env=ros_child_env)
+    code, s, log = run.finish(timeout=120)
+    after = time.time()
+    assert code == 0 and s is not None, log[-4000:]
+    assert s["lost"] == {} and s["accidents"] == [], s
+    assert s["factors"]["HRW"]["activated"] >= 1, s["phase_changes"]
+    assert any(kind.startswith("MIT") for _t, factor, kind in s["phase_changes"] if factor == "HRW"), s["phase_changes"]
+    risk = log_times(bag, RISK)
+    times = [t for t, _m in risk]
+    assert before < times[0] and times[-1] < after, "log times are ROS (wall) time"
+    assert all(abs(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 - t) < 1.0 for t, m in risk)
+    gaps = [b - a for a, b in zip(times, times[1:], strict=False)]
+    assert max(gaps) < TWIN.robot_watchdog, max(gaps)  # the devices' watchdogs never starve
+    controller = json.loads((kept / "safety_controller.json").read_text())
+    assert controller["host"] == "live"
+    assert 0 < controller["arrival_turns"] < controller["turns"], controller["turns"]
+    assert controller["turns"] - controller["arrival_turns"] >= 0.5 * 8 / HEARTBEAT_S, "the heartbeat timer ran"
+
+
+def test_a_hung_laser_scanner_is_a_detection_within_the_timeout(tmp_path: Path, ros_child_env, ros_domain) -> None:
+    """Separate processes; the laser scanner's process is stopped (SIGSTOP: it hangs and stays in
+    the graph).  From its last scan, the controller counts it as a detection and requests a
+    protective stop within sensor_timeout + 0.1 s, on wall time, with no message arriving."""
+    bag = tmp_path / "bag"
+    run = LiveRun("--sim-limit", "9", "--bag", str(bag), "--domain-id", str(ros_domain), env=ros_child_env)
+    try:
+        started, _ = run.wait_for("the live run starts", timeout=90)
+        time.sleep(2.0)  # live: wall time is the run's time; let the scanner scan for a while
+        pid = run.pids["laser_scanner"]
+        os.kill(pid, signal.SIGSTOP)
+        try:
+            run.wait_for("rngDet silent for more than", timeout=10, after=started)
+        finally:
+            os.kill(pid, signal.SIGCONT)
+        code, s, log = run.finish(timeout=120)
+    finally:
+        run.kill()
+    assert code == 0 and s is not None, log[-4000:]
+    scans = [t for t, _m in log_times(bag, SCAN)]
+    stops = [(t, m) for t, m in log_times(bag, MODE_REQUEST) if m.mode == int(SafetyMode.STOPPED)]
+    # the scanner's gap: the longest silence between two scans in the bag
+    gap, (last, resumed) = max((b - a, (a, b)) for a, b in zip(scans, scans[1:], strict=False))
+    assert gap > SENSOR_TIMEOUT, gap
+    reaction = [t for t, m in stops if last < t < resumed]
+    assert reaction, [(t - last, m.reason) for t, m in stops]
+    assert reaction[0] - last <= SENSOR_TIMEOUT + MARGIN_S, reaction[0] - last
