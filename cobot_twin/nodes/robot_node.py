@@ -29,6 +29,7 @@ from trajectory_msgs.msg import JointTrajectory
 from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
+from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
@@ -77,7 +78,7 @@ class RobotNode(NodeCore):
                                                                        t(Channel.WORKBENCH_NOTIFICATION_REQUEST)),
             "distance": self.subscription(DistanceMeasurement, t(Channel.DISTANCE)),
             "risk": self.subscription(RiskState, t(Device.RISK_STATE)),
-            "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key),
+            "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key, qos=DEVICE_QOS),
             "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key),
         }
         self.first = True

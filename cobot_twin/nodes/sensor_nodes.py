@@ -16,6 +16,7 @@ from sensor_msgs.msg import JointState, LaserScan
 
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
+from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
@@ -37,7 +38,7 @@ class _SensorNode(NodeCore):
         self.silence_at = args.silence_at
         self.rng = node_rng(args.seed, self.get_name())
         self.t_joints = self.subscription(JointState, self.setup.topic(Device.JOINT_STATES))
-        self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=sender_key)
+        self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=sender_key, qos=DEVICE_QOS)
 
     def live_timing(self) -> LiveTiming:
         return LiveTiming(rate_hz=self.setup.twin.live_rates[self.default_name])

@@ -19,6 +19,7 @@ from std_msgs.msg import Bool
 from cobot_safety.encodings import AccidentKind, Activity, Region, WorkpieceAction, WorkpiecePlace
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
+from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
@@ -52,7 +53,7 @@ class WelderNode(NodeCore):
         self.t_risk = self.subscription(RiskState, t(Device.RISK_STATE))
         self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
         self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
-        self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key)
+        self.t_humans = self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key, qos=DEVICE_QOS)
         self.first = True
 
     def live_timing(self) -> LiveTiming:
