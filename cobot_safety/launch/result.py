@@ -43,6 +43,11 @@ class LaunchOptions:
     # The node whose clean exit ends the run (the lockstep clock); the others may then
     # exit on their own too.  None: any exit ends the run as a failure.
     lead: str | None = None
+    # The nodes whose end, unasked, ends the launch (the lead always is one).  Any other
+    # node that ends so leaves the launch (a Departure) and the others go on, because the
+    # run they take part in is built to go on without it; the launch still fails at its
+    # end.  None: every node is essential.
+    essential: frozenset[str] | None = None
 
     def __post_init__(self) -> None:
         for name in (
@@ -56,6 +61,10 @@ class LaunchOptions:
                 raise ValueError(f"expected {name} > 0, found {value}")
         if self.duration_s is not None and not self.duration_s >= 0:
             raise ValueError(f"expected duration_s >= 0 or None, found {self.duration_s}")
+
+    def may_leave(self, name: str) -> bool:
+        """A node whose unasked end the launch survives."""
+        return self.essential is not None and name not in self.essential and name != self.lead
 
     @property
     def shutdown_bound_s(self) -> float:
@@ -79,6 +88,20 @@ class ChildOutcome:
         return describe_returncode(self.returncode)
 
 
+@dataclass(frozen=True)
+class Departure:
+    """A node that ended unasked while the launch went on without it (LaunchOptions.essential)."""
+
+    name: str
+    pid: int
+    returncode: int
+    after_s: float  # wall seconds from the launch's start
+
+    @property
+    def how(self) -> str:
+        return describe_returncode(self.returncode)
+
+
 @dataclass
 class LaunchResult:
     """What happened, for the caller to print or act on."""
@@ -89,6 +112,7 @@ class LaunchResult:
     discovery_s: float | None = None
     outcomes: list[ChildOutcome] = field(default_factory=list)
     failed_nodes: list[str] = field(default_factory=list)
+    departed: list[Departure] = field(default_factory=list)  # in the order they ended
 
     @property
     def ok(self) -> bool:

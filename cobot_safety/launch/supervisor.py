@@ -2,8 +2,9 @@
 
 Exit codes of a launch, so that scripts can tell the causes apart:
 0 all nodes ran and stopped cleanly; 1 a node crashed, exited early or had to
-be killed; 3 the nodes did not discover each other in time; 128+N the launcher
-was stopped by signal N (130 for SIGINT, 143 for SIGTERM).
+be killed (or, among the nodes that may leave, died while the others went on);
+3 the nodes did not discover each other in time; 128+N the launcher was
+stopped by signal N (130 for SIGINT, 143 for SIGTERM).
 
 This module is the loop; the result types (result), the discovery wait
 (discovery), the launcher's signals (signals) and the staged stop (shutdown)
@@ -31,6 +32,7 @@ from cobot_safety.launch.result import (
     EXIT_DISCOVERY_TIMEOUT,
     EXIT_NODE_FAILED,
     EXIT_OK,
+    Departure,
     LaunchOptions,
     LaunchResult,
 )
@@ -75,6 +77,7 @@ def run_launch(
     width = max(len(s.name) for s in specs)
     stop = Stop()
     children: list[ChildProcess] = []
+    departed: list[Departure] = []
     result: LaunchResult
     with forward_signals(stop):
         started = time.monotonic()
@@ -87,7 +90,7 @@ def run_launch(
             try:
                 result = _supervise(
                     children, probe, options, stop, log, domain_id, started, on_discovered,
-                    on_poll, tolerated if tolerated is not None else set(),
+                    on_poll, tolerated if tolerated is not None else set(), departed,
                 )
             finally:
                 probe.close()
@@ -95,7 +98,8 @@ def run_launch(
             shutdown(children, options, stop, log)
             raise
         result.outcomes = shutdown(children, options, stop, log)
-    judge_shutdown(result, tolerated or set())
+    judge_departures(result, departed)
+    judge_shutdown(result, (tolerated or set()) | {d.name for d in departed})
     for outcome in result.outcomes:
         log(f"{outcome.name} (pid {outcome.pid}): {outcome.how}, stopped by {outcome.stopped_by}")
     log(("ok: " if result.ok else "FAILED: ") + result.reason)
@@ -113,8 +117,10 @@ def _supervise(
     on_discovered: Callable[[float], None] | None,
     on_poll: Callable[[list[ChildProcess]], None] | None = None,
     tolerated: set[str] | None = None,
+    departed: list[Departure] | None = None,
 ) -> LaunchResult:
     tolerated = tolerated if tolerated is not None else set()
+    departed = departed if departed is not None else []
     found = wait_for_discovery(children, probe, options, stop, started)
     seconds = found.seconds
     if found.state is Discovery.SIGNAL:
@@ -138,7 +144,12 @@ def _supervise(
             # the others were told to finish by the lead; give them the time to end on their own
             wait_all(children, options.sigint_timeout_s, stop, len(stop.received), options.poll_interval_s)
             return LaunchResult(EXIT_OK, f"{lead.name} ended the run", domain_id, seconds)
-        failure = first_failure(children, tolerated, options.lead)
+        failure = first_failure(children, tolerated | {d.name for d in departed}, options.lead)
+        while failure is not None and options.may_leave(failure[0].name):
+            child, code = failure
+            departed.append(Departure(child.name, child.pid, code, round(time.monotonic() - started, 3)))
+            log(f"{failure_reason(child, code)}; the others go on without it")
+            failure = first_failure(children, tolerated | {d.name for d in departed}, options.lead)
         if failure is not None:
             return LaunchResult(
                 EXIT_NODE_FAILED,
@@ -154,6 +165,16 @@ def _supervise(
                 EXIT_OK, f"ran {options.duration_s:g} s and stopped every node", domain_id, seconds
             )
         stop.event.wait(options.poll_interval_s)
+
+
+def judge_departures(result: LaunchResult, departed: list[Departure]) -> None:
+    """A node that died while the others went on fails a launch that was otherwise fine."""
+    result.departed = list(departed)
+    if not departed or result.exit_code != EXIT_OK:
+        return
+    result.exit_code = EXIT_NODE_FAILED
+    result.failed_nodes = [d.name for d in departed]
+    result.reason += "; died: " + ", ".join(f"{d.name} ({d.how}, {d.after_s:g} s after start)" for d in departed)
 
 
 def _signalled(stop: Stop, domain_id: int, seconds: float | None) -> LaunchResult:

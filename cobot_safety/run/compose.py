@@ -3,7 +3,10 @@
 The same node classes and the same lockstep protocol as the separate
 processes, over the same DDS, so the run takes the same steps and records
 the same bag; only the process boundaries are gone, which makes a campaign
-several times faster.  A ``kill`` fault destroys the node at its time.
+several times faster.  A ``kill`` fault destroys the node at its time; a node
+whose callback raises (sim.crash) is destroyed the same way and the others go
+on, but the run fails, as when a node's process dies.  A crash of the snooper
+ends the run.
 """
 
 from __future__ import annotations
@@ -14,10 +17,11 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.launch.child_env import ros_isolation
-from cobot_safety.run.graph import CLOCK, Node
+from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import RunPlan
 from cobot_safety.sim.clock_core import ClockState
+from cobot_safety.sim.crash import crash_report, describe_crash
 from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
 
 
@@ -40,6 +44,7 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
     rclpy.init(args=["compose", *ros_args], domain_id=domain_id, signal_handler_options=SignalHandlerOptions.NO)
     made: dict[str, tuple[Any, Any]] = {}
     killed: dict[str, float] = {}
+    died: dict[str, str] = {}
     ok, reason = False, "not started"
     try:
         for node in nodes:
@@ -57,8 +62,17 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
             executor.spin_once(timeout_sec=SLICE_S)
             for name, (n, _) in list(alive.items()):
                 if name != CLOCK:
-                    n.poll()
+                    n.guarded(n.poll)()
             clock.poll()
+            for name in [name for name, (n, _) in alive.items() if getattr(n, "crash", None) is not None]:
+                n, args = alive[name]
+                if name == SNOOPER:
+                    raise n.crash
+                n.get_logger().error(crash_report(name, n.crash))
+                del alive[name]
+                executor.remove_node(n)
+                _finish(n, args)
+                died[name] = describe_crash(n.crash)
             while kills and clock.core.sim_time_s >= kills[0].at and clock.core.state is ClockState.RUN:
                 fault = kills.pop(0)
                 if fault.node in alive:
@@ -71,13 +85,15 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
             reason = "stopped by a signal"
         else:
             ok, reason = clock.finished.ok, clock.finished.reason
+        if died:
+            ok, reason = False, reason + "; died: " + ", ".join(f"{k} ({v})" for k, v in died.items())
         for n, args in alive.values():
             executor.remove_node(n)
             _finish(n, args)
         executor.shutdown() if hasattr(executor, "shutdown") else None
     finally:
         rclpy.try_shutdown()
-    return RunOutcome(ok, reason, 0 if ok else EXIT_FAILED, 1, killed)
+    return RunOutcome(ok, reason, 0 if ok else EXIT_FAILED, 1, killed, died)
 
 
 def _finish(node: Any, args: Any) -> None:

@@ -20,3 +20,6 @@ class RunOutcome:
     exit_code: int  # 0 when ok; the launcher's code for separate processes
     processes: int  # how many processes the nodes ran in
     killed: dict[str, float] = field(default_factory=dict)  # node -> sim time a kill fault ended it
+    # node -> how it ended, for a node that ended unplanned while the others went on
+    # ("killed by SIGKILL", "exit code 1"); the run fails, though it may have completed
+    died: dict[str, str] = field(default_factory=dict)

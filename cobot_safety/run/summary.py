@@ -6,13 +6,14 @@ runs run_graph as a child process and reads the line back with
 instead of agreeing on some thirty string keys.  The JSON keys are the
 documented ones; a run whose bag is incomplete has no ``cycle_time``,
 ``safety_modes``, ``hard_stops`` and ``phase_changes`` (and ``factors`` and
-``accidents`` are null), a run without ``--verify`` no ``verification``.
+``accidents`` are null), a run without ``--verify`` no ``verification``, a run
+in which no node died unplanned no ``died``.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -29,6 +30,17 @@ PASS = "PASS"
 # what a run showed, without which run it was (what a campaign keeps of each test)
 FIGURES = ("accidents", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
            "wall_seconds", "run_wall_seconds", "real_time_factor", "lost", "dropped", "reason", "ok")
+
+
+@dataclass(frozen=True)
+class Death:
+    """A node that ended unplanned (killed from outside, crashed) while the others went on."""
+
+    how: str  # "killed by SIGKILL", "exit code 1", "raised ValueError: ..."
+    at: float | None  # the sim time it left the run (the clock dropped it), if known
+
+    def __str__(self) -> str:
+        return f"({self.how})" + (f" at {self.at:g} s sim" if self.at is not None else "")
 
 
 @dataclass(frozen=True)
@@ -59,6 +71,7 @@ class RunSummary:
     hard_stops: int | None = None
     phase_changes: list[tuple[float, str, str]] | None = None  # (time, factor, phase)
     verification: dict[str, Any] | None = None  # the verifier's JSON, with --verify
+    died: dict[str, Death] = field(default_factory=dict)  # node -> its unplanned end; the run fails
 
     @property
     def bag_read(self) -> bool:
@@ -84,6 +97,8 @@ class RunSummary:
                         phase_changes=[list(c) for c in self.phase_changes or []])
         if self.verification is not None:
             data["verification"] = self.verification
+        if self.died:
+            data["died"] = {k: {"how": d.how, "at": d.at} for k, d in self.died.items()}
         return data
 
     @classmethod
@@ -100,7 +115,8 @@ class RunSummary:
             factors=None if factors is None else {k: FactorOutcome(**v) for k, v in factors.items()},
             cycle_time=data.get("cycle_time"), safety_modes=data.get("safety_modes"), hard_stops=data.get("hard_stops"),
             phase_changes=None if changes is None else [(t, f, p) for t, f, p in changes],
-            verification=data.get("verification"))
+            verification=data.get("verification"),
+            died={k: Death(d["how"], d["at"]) for k, d in data.get("died", {}).items()})
 
     def figures(self) -> dict[str, Any]:
         """The JSON of FIGURES (null where the bag did not give one)."""
@@ -116,6 +132,7 @@ class RunSummary:
         out = [f"cobot_safety twin: scenario {self.scenario}, seed {self.seed}, controller {_shown(self.controller)}",
                f"  {len(self.nodes)} nodes in {self.processes} process(es); {self.sim_seconds:.1f} s sim in "
                f"{self.run_wall_seconds:.1f} s wall ({self.real_time_factor}x real time); {self.reason}"]
+        out += [f"  died: {name} {death}" for name, death in self.died.items()]
         if self.factors is not None:
             for name, f in sorted(self.factors.items()):
                 out.append(f"  {name}: activated {f.activated}, mitigated {f.mitigated}, resumed {f.resumed}")
@@ -162,7 +179,7 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
         ok=bool(outcome.ok and clock.get("ok")), reason=clock.get("reason", outcome.reason), sim_seconds=sim,
         wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
         real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),
-        killed=outcome.killed)
+        killed=outcome.killed, died=_deaths(outcome, clock))
     if not (snooper.get("complete") and bag.exists()):
         return RunSummary(**common, recorded=snooper.get("recorded", {}), cycle_completed=False,
                           lost={"bag": "incomplete: the snooper did not finish"}), []
@@ -174,6 +191,12 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
                       accidents=read.accidents, factors=dict(read.factors), cycle_time=read.cycle_time,
                       safety_modes=read.safety_modes, hard_stops=read.hard_stops,
                       phase_changes=list(read.phase_changes), verification=verification), report
+
+
+def _deaths(outcome: RunOutcome, clock: dict[str, Any]) -> dict[str, Death]:
+    """The host says how a node ended; the clock, when it dropped it from the run."""
+    left_at = clock.get("dropped_at", {})
+    return {name: Death(how, left_at.get(name)) for name, how in outcome.died.items()}
 
 
 def _verify(bag: Path, checker: VerifyPlan) -> tuple[dict[str, Any], list[str]]:

@@ -82,6 +82,7 @@ class ClockCore:
     declarations: dict[str, Declaration] = field(default_factory=dict)
     counts: Counts = field(default_factory=Counts)
     dropped: dict[str, str] = field(default_factory=dict)  # member -> why
+    dropped_at: dict[str, float] = field(default_factory=dict)  # member -> the sim time it left the run
     step: int = 0
     phase_index: int = 0
     waiting_for: set[str] = field(default_factory=set)
@@ -125,6 +126,7 @@ class ClockCore:
         if member in self.dropped or member not in self.settings.members:
             return
         self.dropped[member] = reason
+        self.dropped_at[member] = round(self.sim_time_s, 3)
         self.waiting_for.discard(member)
         self.log.append(f"step {self.step}: {member} left the run: {reason}")
 

@@ -180,6 +180,7 @@ class ClockNode(Node):
             "reason": self.finished.reason if self.finished else "not finished",
             "steps": c.step + 1 if c.plan else 0, "sim_seconds": c.sim_time_s, "step_s": c.settings.step_s,
             "run_wall_seconds": run_wall, "published": self._with_clock(c.counts.totals()), "dropped": dict(c.dropped),
+            "dropped_at": dict(c.dropped_at),
             "members": sorted(c.declarations), "phases": [p.name for p in c.plan.phases] if c.plan else [],
             "phase_wall_mean_ms": {k: 1e3 * sum(v) / len(v) for k, v in self.phase_walls.items() if v},
         }

@@ -24,6 +24,7 @@ from rclpy.time import Time
 
 from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.qos import incompatible_qos_logged
+from cobot_safety.sim.crash import CrashGuard
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
@@ -98,10 +99,10 @@ class CountingPublisher:
         return self._pub.get_subscription_count()
 
 
-class LockstepNode(Node):
+class LockstepNode(CrashGuard, Node):
     """Base class of every node of the twin.  Subclasses create endpoints with
     ``publisher``/``subscription`` in their constructor, call ``declare()`` at its end,
-    and implement ``on_step``."""
+    and implement ``on_step``.  A callback that raises marks the node crashed (CrashGuard)."""
 
     phase: Phase = Phase.CONTROL
 

@@ -64,6 +64,8 @@ def spin(nodes: Sequence[Any], stop: StopFlag, context: Any = None, until: Calla
             executor.spin_once(timeout_sec=SLICE_S)
             for node in members:
                 node.poll()
+                if getattr(node, "crash", None) is not None:
+                    raise node.crash  # alone in its process: the process ends with the node
             for poller in pollers:
                 poller()
             if until is not None and until():
@@ -123,7 +125,10 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
                 write_summary(args.summary, node.summary())
             node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    # stopped by a signal before the run was over: not a clean end of the node's part
+    # (the launcher tells that from finishing; its own SIGINT at shutdown counts as clean)
+    unfinished = stop.signal is not None and not getattr(node, "finished", True)
+    return 128 + stop.signal if unfinished else 0
 
 
 def write_summary(path: Path, data: dict[str, Any]) -> None:
