@@ -11,6 +11,7 @@ import sys
 import threading
 from pathlib import Path
 
+from launcher_run import STARTED
 from twin_run import messages
 
 from cobot_safety.encodings import SafetyMode
@@ -23,8 +24,8 @@ HANG_GUARD_S = 240.0
 
 def launcher_pid(line: str, node: str) -> int | None:
     """The pid from the launcher's "[launch] started NODE (pid N): ..." line."""
-    prefix = f"[launch] started {node} (pid "
-    return int(line[len(prefix):].split(")")[0]) if line.startswith(prefix) else None
+    started = STARTED.match(line)
+    return int(started.group(2)) if started and started.group(1) == node else None
 
 
 def test_a_node_killed_from_outside_leaves_the_run_and_the_run_fails(tmp_path, ros_child_env, ros_domain) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from cobot_safety.run.bag_summary import FactorOutcome
-from cobot_safety.run.summary import RunSummary
+from cobot_safety.run.summary import Death, RunSummary
 
 IDENTITY = dict(bag="runs/b", seed=1, scenario="U", controller="default", nodes=["clock", "robot"], processes=1,
                 composed=True, ok=True, reason="production cycle 1 completed at 41.10 s", sim_seconds=41.6,
@@ -48,3 +48,11 @@ def test_a_property_that_does_not_pass_fails_the_run() -> None:
 def test_the_figures_a_campaign_keeps_are_null_where_the_bag_gave_none() -> None:
     figures = complete(cycle_time=None).figures()
     assert figures["cycle_time"] is None and figures["hard_stops"] == 0 and "bag" not in figures
+
+
+def test_a_node_that_died_is_named_and_fails_the_run() -> None:
+    summary = complete(ok=False, died={"safety_controller": Death("killed by SIGKILL", 3.2)})
+    data = json.loads(summary.dumps())
+    assert data["died"] == {"safety_controller": {"how": "killed by SIGKILL", "at": 3.2}}
+    assert RunSummary.from_json(data) == summary and not summary.passed
+    assert "  died: safety_controller (killed by SIGKILL) at 3.2 s sim" in summary.lines()
