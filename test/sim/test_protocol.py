@@ -105,7 +105,7 @@ def test_a_member_that_disappears_leaves_the_run_and_silence_before_the_start_fa
     start(c)
     c.drop("a", "its node is gone from the ROS graph")
     (sensors,) = c.poll(0.0)
-    assert sensors.phase == Phase.SENSORS and "a left the run" in c.log[0]
+    assert sensors.phase == Phase.SENSORS and "a left the run" in c.log[0] and c.dropped_at == {"a": 0.0}
     late = clock(declare_timeout_s=5.0)
     late.declare(A)
     assert late.poll(0.0) == []
