@@ -99,7 +99,7 @@ def run_launch(
             raise
         result.outcomes = shutdown(children, options, stop, log)
     judge_departures(result, departed)
-    judge_shutdown(result, (tolerated or set()) | {d.name for d in departed})
+    judge_shutdown(result, tolerated or set())
     for outcome in result.outcomes:
         log(f"{outcome.name} (pid {outcome.pid}): {outcome.how}, stopped by {outcome.stopped_by}")
     log(("ok: " if result.ok else "FAILED: ") + result.reason)

@@ -10,6 +10,7 @@ process ends with the traceback and a non-zero exit as it did unguarded.
 
 from __future__ import annotations
 
+import functools
 import traceback
 from collections.abc import Callable
 from typing import Any
@@ -21,8 +22,10 @@ class CrashGuard:
     crash: Exception | None = None  # the first exception a callback raised; the node is dead from then on
 
     def guarded(self, callback: Callable[..., Any]) -> Callable[..., Any]:
-        """``callback``, run only while the node is alive; its exception is kept, not raised."""
+        """``callback``, run only while the node is alive; its exception is kept, not raised.  The
+        wrapper shows the callback's signature (rclpy reads it to pass a MessageInfo or not)."""
 
+        @functools.wraps(callback)
         def run(*args: Any, **kwargs: Any) -> Any:
             if self.crash is not None:
                 return None
