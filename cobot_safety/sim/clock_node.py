@@ -117,6 +117,8 @@ class ClockNode(Node):
             self._waiting_since = now
         elif self.core.waiting_for and self.core.state in (ClockState.RUN, ClockState.HALT, ClockState.STOP):
             self._check_members(now)
+        elif self.core.settings.live and self.core.state is ClockState.RUN:
+            self._check_live_members(now)
 
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, SendMatch):
@@ -183,6 +185,19 @@ class ClockNode(Node):
         self._logged = len(self.core.log)
         self.poll()
 
+    def _check_live_members(self, now: float) -> None:
+        """Live, nobody waits for acknowledgements while the run goes on: a member whose node is
+        gone from the graph is dropped when it goes, not at the end."""
+        if now - self._last_graph_check < GRAPH_CHECK_AFTER_S:
+            return
+        self._last_graph_check = now
+        alive = {name for name, _ns in self.get_node_names_and_namespaces()}
+        for member in sorted(self.core.live_members() - alive):
+            self.core.drop(member, "its node is gone from the ROS graph")
+        for line in self.core.log[self._logged:]:
+            self.get_logger().warning(line)
+        self._logged = len(self.core.log)
+
     def summary(self) -> dict[str, Any]:
         c = self.core
         run_wall = (self.run_wall_ended or time.monotonic()) - (self.run_wall_started or time.monotonic())
@@ -191,6 +206,7 @@ class ClockNode(Node):
             "reason": self.finished.reason if self.finished else "not finished",
             "steps": c.step + 1 if c.plan else 0, "sim_seconds": c.sim_time_s, "step_s": c.settings.step_s,
             "run_wall_seconds": run_wall, "published": self._with_clock(c.counts.totals()), "dropped": dict(c.dropped),
+            "dropped_at": dict(c.dropped_at),
             "members": sorted(c.declarations), "phases": [p.name for p in c.plan.phases] if c.plan else [],
             "phase_wall_mean_ms": {k: 1e3 * sum(v) / len(v) for k, v in self.phase_walls.items() if v},
         }

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.sim.core import NodeCore
-from cobot_safety.sim.spin import StopFlag, flush, spin, write_summary
+from cobot_safety.sim.spin import StopFlag, exit_status, flush, spin, write_summary
 
 LIVE_FLAG = "--live"
 LED_FLAG = "--live-lead"
@@ -71,4 +71,4 @@ def hosted_process(parser: argparse.ArgumentParser, core_class: type[NodeCore], 
                 write_summary(args.summary, host.summary())
             host.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    return exit_status(stop, host)

@@ -27,14 +27,16 @@ from rclpy.qos import QoSProfile
 from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.qos import incompatible_qos_logged
 from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.crash import CrashGuard
 from cobot_safety.sim.member import CountingPublisher, type_name
 from cobot_safety.sim.protocol import ACK_TOPIC, CONTROL_TOPIC, EVERYTHING, InputGate
 from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS
 
 
-class LiveHost(Node):
+class LiveHost(CrashGuard, Node):
     """Hosts one core live.  ``attach`` the core once it has created its endpoints, then
-    ``declare()`` (with a lead) or ``start()`` (without)."""
+    ``declare()`` (with a lead) or ``start()`` (without).  A callback that raises marks the
+    node crashed (CrashGuard)."""
 
     def __init__(self, name: str, led: bool, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)

@@ -26,6 +26,7 @@ from rclpy.time import Time
 from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.qos import incompatible_qos_logged
 from cobot_safety.sim.core import Inbox, NodeCore, StepInfo
+from cobot_safety.sim.crash import CrashGuard
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
@@ -63,9 +64,9 @@ class CountingPublisher:
         return self._pub.get_subscription_count()
 
 
-class LockstepHost(Node):
+class LockstepHost(CrashGuard, Node):
     """Hosts one core in the lockstep run.  ``attach`` the core once it has created its
-    endpoints, then ``declare()``."""
+    endpoints, then ``declare()``.  A callback that raises marks the node crashed (CrashGuard)."""
 
     def __init__(self, name: str, phase: Phase, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
