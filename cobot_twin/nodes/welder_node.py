@@ -90,7 +90,7 @@ class WelderNode(NodeCore):
 
     def summary(self) -> dict[str, Any]:
         return {"activity": self.state.activity.name, "progress": self.state.progress,
-                "welded": self.state.part_welded}
+                "welded": self.state.part_welded, "watchdog_tripped": self.state.watchdog_tripped}
 
 
 NODE = WelderNode

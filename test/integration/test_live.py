@@ -25,6 +25,8 @@ TWIN = TwinFolder.installed().twin
 RISK = "/" + FOLDER.topic(Device.RISK_STATE)
 MODE_REQUEST = "/" + FOLDER.topic(Channel.MODE_REQUEST)
 SCAN = "/" + FOLDER.topic(Device.SCAN)
+MODE_STATUS = "/" + FOLDER.topic(Channel.MODE_STATUS)
+JOINTS = "/" + FOLDER.topic(Device.JOINT_STATES)
 SENSOR_TIMEOUT = FOLDER.nodes.safety_controller.sensor_timeout
 HEARTBEAT_S = 1.0 / FOLDER.nodes.safety_controller.heartbeat_rate
 MARGIN_S = 0.1  # the issue's bound: the timeout plus this
@@ -82,3 +84,33 @@ def test_a_hung_laser_scanner_is_a_detection_within_the_timeout(tmp_path: Path, 
     reaction = [t for t, m in stops if last < t < resumed]
     assert reaction, [(t - last, m.reason) for t, m in stops]
     assert reaction[0] - last <= SENSOR_TIMEOUT + MARGIN_S, reaction[0] - last
+
+
+def test_a_killed_controller_stops_the_robot_and_the_welder_within_the_watchdog(tmp_path: Path, ros_child_env,
+                                                                               ros_domain) -> None:
+    """Separate processes; SIGKILL of the safety controller from outside while the robot moves.  The
+    twins watch the risk state's heartbeat on wall time: from the last one, the robot reports a
+    protective stop within watchdog + 0.1 s and moves no more, the welder's watchdog trips, no
+    accident; the run goes on without the controller and fails (exit 1), the bag complete."""
+    bag, kept = tmp_path / "bag", tmp_path / "nodes"
+    run = LiveRun("--sim-limit", "9", "--bag", str(bag), "--keep-summaries", str(kept), "--domain-id", str(ros_domain),
+                  env=ros_child_env)
+    try:
+        started, _ = run.wait_for("the live run starts", timeout=90)
+        run.wait_for("workbench notification:", timeout=30, after=started)  # U: the robot fetches a part
+        os.kill(run.pids["safety_controller"], signal.SIGKILL)
+        code, s, log = run.finish(timeout=120)
+    finally:
+        run.kill()
+    assert code == 1 and s is not None, log[-4000:]
+    assert "safety_controller" in s["died"] and s["accidents"] == [] and s["lost"] == {}, s
+    assert not Path(str(bag) + ".partial").exists()
+    last = log_times(bag, RISK)[-1][0]
+    trips = [t for t, m in log_times(bag, MODE_STATUS) if t > last and m.mode == int(SafetyMode.STOPPED)
+             and "watchdog" in m.reason]
+    assert trips and trips[0] - last <= TWIN.robot_watchdog + MARGIN_S, (trips, last)
+    joints = [(t, tuple(m.position)) for t, m in log_times(bag, JOINTS)]
+    assert len({q for t, q in joints if last - 1.0 < t < last}) > 1, "the robot moved before the kill"
+    assert len({q for t, q in joints if t > trips[0] + 0.05}) <= 1, "and stands still after its watchdog tripped"
+    welder = json.loads((kept / "welder.json").read_text())
+    assert welder["watchdog_tripped"], welder
