@@ -100,8 +100,8 @@ def live_run(args: argparse.Namespace, folder: Path) -> tuple[dict, dict, dict, 
 
 def row(name: str, values: list[float]) -> str:
     if not values:
-        return f"  {name:44s} (none)"
-    return (f"  {name:44s} {percentile(values, 0.5):7.2f} {percentile(values, 0.99):7.2f} "
+        return f"  {name:50s} (none)"
+    return (f"  {name:50s} {percentile(values, 0.5):7.2f} {percentile(values, 0.99):7.2f} "
             f"{statistics.mean(values):7.2f} {max(values):7.2f} {len(values):6d}")
 
 
@@ -109,8 +109,9 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sim-limit", type=float, default=75.0, help="wall seconds of the live run")
     parser.add_argument("--toggle-hz", type=float, default=5.0, help="flips of the stand-in's reading per second")
-    parser.add_argument("--lockstep-runs", type=int, default=3, help="default lockstep runs for the lockstep figure")
-    parser.add_argument("--window", type=float, default=0.05, help="seconds after a flip a reaction may take")
+    parser.add_argument("--lockstep-runs", type=int, default=3, help="lockstep runs of the default use case, for its figure")
+    parser.add_argument("--window", type=float, default=0.15,
+                        help="seconds after a flip (at most until the next one) its reaction may take")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         lockstep: list[float] = []
@@ -127,13 +128,13 @@ def main() -> int:
           f"{args.toggle_hz:g} Hz by a stand-in for {' and '.join(REPLACED)}, {run['wall_seconds']:.0f} s wall "
           f"(run ok: {run['ok']}, {run['reason']}; accidents: {len(run['accidents'] or [])}; "
           f"fail-safe stop: {controller['failsafe'] or 'none'}; modes: {modes})")
-    print(f"  {'[ms]':44s} {'p50':>7s} {'p99':>7s} {'mean':>7s} {'max':>7s} {'count':>6s}")
+    print(f"  {'[ms]':50s} {'p50':>7s} {'p99':>7s} {'mean':>7s} {'max':>7s} {'count':>6s}")
     print(row("live: sensor publish -> request arrives", requests))
-    print(row("live: sensor publish -> risk state arrives", risk))
+    print(row("live: sensor publish -> risk-state change arrives", risk))
     print(row("live: the controller's own decision time", [1e3 * s for s in controller["decision_wall_s"]]))
-    print(row("lockstep: sensor event -> requests out", lockstep))
-    print("  the paper's twin (C#/Unity, real time):          mean < 1 ms, worst 40 ms")
-    print(f"  flips with no request within {1e3 * args.window:.0f} ms (the policy did not act): {no_request}; "
+    print(row("lockstep: sensor event -> requests published", lockstep))
+    print("  " + "the paper's twin (C#/Unity, real time)".ljust(50) + "    mean < 1 ms, worst 40 ms")
+    print(f"  flips with no request within {1e3 * args.window:.0f} ms (none decided, or later): {no_request}; "
           f"with no risk-state change: {no_risk}")
     if requests:
         p99 = percentile(requests, 0.99)
