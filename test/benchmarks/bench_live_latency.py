@@ -15,8 +15,10 @@ a flip to the watcher's time.monotonic() on arrival of the first request
 after it (CLOCK_MONOTONIC is one clock for the machine, so times of two
 processes compare): sensor publish -> DDS -> controller (Algorithm 2) ->
 DDS -> another process.  A flip counts as a decision if a request arrives
-before the next flip and within --window; the flips the policy ignores (no
-request: e.g. near while the robot and the welder are idle) are counted apart.
+before the next flip and within --window; the flips with none (the policy
+ignored them, e.g. near while the robot and the welder are idle, or the
+request came later) are counted apart.  The lockstep figure ends where the
+controller publishes; the live one one DDS hop later, in the watcher.
 The first risk-state change after a flip is reported alike, and the
 controller's own decision time (its turn: message in to requests published).
 
