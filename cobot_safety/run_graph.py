@@ -121,7 +121,8 @@ def _options(args: argparse.Namespace) -> RunPlan:
 
         checker = verify_plan(args.props, recorded)
     return RunPlan(graph, recorded, scenario.name, faults, checker, compose=bool(args.compose),
-                   remaps=tuple(args.remap), discovery_timeout_s=args.discovery_timeout)
+                   remaps=tuple(args.remap), discovery_timeout_s=args.discovery_timeout,
+                   stamp_skew_limit=folder.nodes.recording.stamp_skew_limit)
 
 
 @dataclass(frozen=True)

@@ -12,3 +12,6 @@ range_classifier:
 safety_controller:
   sensor_timeout: 0.5      # a sensor silent this long counts as a detection (and a fault)
   settle_time: 3.0         # the devices may take this long to report all effects of one process action
+
+recording:
+  stamp_skew_limit: 1.0    # a header stamp further than this from its message's log time is reported (a device's wrong clock)

@@ -120,7 +120,7 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
         result["timeline"] = timeline(trace, cell)
         bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
-        where = _distances(folder / "bag") if bad else {}
+        where = welder_distances(folder / "bag") if bad else {}
         result["failures"] = [failure(p, trace, cell, where) for p in bad]
         run_ok = summary.ok and not summary.lost
         result["status"] = "passed" if verification["verdict"] == "PASS" and run_ok else "failed"
@@ -155,14 +155,15 @@ def trace_of(bag: Path) -> Trace:
     return trace
 
 
-def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
-    """Each person's distance to the welder's tip over time, from the people's poses in the bag."""
+def welder_distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
+    """Each person's distance to the welder's tip over time (from the bag's start, as the trace's),
+    from the people's poses in the bag."""
     import math
 
     from rosbags.rosbag2 import Reader
 
     from cobot_safety.interface.topics import Device
-    from cobot_safety.record.bags import typestore
+    from cobot_safety.record.bags import log_origin, typestore
     from cobot_safety.verify.run import shipped_plan
     from cobot_twin.core.config.folder import TwinFolder
     from cobot_twin.core.human import JOINTS
@@ -173,10 +174,11 @@ def _distances(bag: Path) -> dict[str, list[tuple[float, float]]]:
     store, out = typestore(), {}
     with Reader(bag) as reader:
         connections = [c for c in reader.connections if c.topic == topic]
+        origin = log_origin(reader)
         for connection, stamp, raw in reader.messages(connections=connections):
             msg = store.deserialize_cdr(raw, connection.msgtype)
             d = math.hypot(msg.position[x] - tip[0], msg.position[y] - tip[1])
-            out.setdefault(msg.header.frame_id, []).append((stamp * 1e-9, round(d, 2)))
+            out.setdefault(msg.header.frame_id, []).append(((stamp - origin) * 1e-9, round(d, 2)))
     return out
 
 

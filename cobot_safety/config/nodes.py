@@ -1,4 +1,5 @@
-"""config/nodes.yaml: the settings of the nodes a real cell deploys (range classifier, safety controller).
+"""config/nodes.yaml: the settings of the nodes a real cell deploys (range classifier, safety controller,
+the recording).
 
 They are the same on the twin and on a real cell, so they live apart from the twin's
 timing (twin.yaml): a deployment ships this file and no twin.
@@ -28,15 +29,23 @@ class SafetyControllerSettings:
 
 
 @dataclass(frozen=True, kw_only=True)
+class RecordingSettings:
+    # a header stamp further than this from its message's log time (the receiver's clock) is
+    # counted and reported in the run's summary: a device whose clock is not the run's
+    stamp_skew_limit: float
+
+
+@dataclass(frozen=True, kw_only=True)
 class NodeSettings:
     file: str
     range_classifier: RangeClassifierSettings
     safety_controller: SafetyControllerSettings
+    recording: RecordingSettings
 
 
 def load_node_settings(path: Path) -> NodeSettings:
     doc = load_yaml(path)
-    doc.header("cobot-nodes", "range_classifier", "safety_controller")
+    doc.header("cobot-nodes", "range_classifier", "safety_controller", "recording")
     rc = doc["range_classifier"].only("near", "close", "reference_scans", "reference_tolerance")
     near, close = positive(rc["near"]), positive(rc["close"])
     if not close < near:
@@ -45,9 +54,11 @@ def load_node_settings(path: Path) -> NodeSettings:
     if scans < 1:
         raise rc["reference_scans"].fail("an integer >= 1", repr(scans))
     sc = doc["safety_controller"].only("sensor_timeout", "settle_time")
+    recording = doc["recording"].only("stamp_skew_limit")
     return NodeSettings(
         file=str(path),
         range_classifier=RangeClassifierSettings(near=near, close=close, reference_scans=scans,
                                                  reference_tolerance=positive(rc["reference_tolerance"])),
         safety_controller=SafetyControllerSettings(sensor_timeout=positive(sc["sensor_timeout"]),
-                                                   settle_time=sc["settle_time"].number()))
+                                                   settle_time=sc["settle_time"].number()),
+        recording=RecordingSettings(stamp_skew_limit=positive(recording["stamp_skew_limit"])))

@@ -46,6 +46,14 @@ def typestore() -> Any:
     return store
 
 
+def log_origin(reader: Any) -> int:
+    """A bag's start, the first log time [ns] (0 for a bag without messages), from an open Reader.
+
+    Every time read from a bag is taken relative to it: a lockstep bag's log times are sim
+    time from 0, a live bag's ROS time (some 1.8e9 s), and both read the same."""
+    return int(reader.start_time) if reader.message_count else 0
+
+
 def custom_data(bag: Path) -> dict[str, str]:
     """The custom data of a bag's metadata.yaml (rosbags' Reader does not expose it)."""
     import yaml

@@ -1,7 +1,9 @@
 """What a run did, read back from its bag (rosbags, no ROS): factors, accidents, modes, the cycle.
 
 The summary comes from the recording, not from the nodes' memory, so a bag
-recorded on a real cell is summarised the same way.
+recorded on a real cell is summarised the same way.  Its times are log times relative
+to the bag's start (record.bags.log_origin); header stamps from another clock than the
+recorder's are counted apart (record.stamps), never mixed in.
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ from typing import Any
 
 from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
 from cobot_safety.interface.topics import Channel, Device, InterfaceMap
-from cobot_safety.record.bags import custom_data, typestore
+from cobot_safety.record.bags import custom_data, log_origin, typestore
+from cobot_safety.record.stamps import StampSkew, StampSkewCounter
 
 ACTIVE = (FactorPhase.ACT, FactorPhase.MIT1, FactorPhase.MIT2)  # detected, being mitigated
 
@@ -41,9 +44,11 @@ class BagSummary:
     cycle_time: float | None
     hard_stops: int
     metadata: dict[str, str] = field(default_factory=dict)
+    stamp_skew: dict[str, StampSkew] = field(default_factory=dict)  # topic -> its messages stamped off the log time
 
 
-def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
+def read_bag(path: Path, topics: InterfaceMap, stamp_skew_limit: float) -> BagSummary:
+    """``stamp_skew_limit``: a header stamp further than this [s] from its log time is counted as skewed."""
     from rosbags.rosbag2 import Reader
 
     store = typestore()
@@ -60,12 +65,15 @@ def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
     modes: list[tuple[float, str]] = []
     cycle_time: float | None = None
     end = 0.0
+    skew = StampSkewCounter(stamp_skew_limit, store)
     with Reader(path) as reader:
         metadata = custom_data(path)
         recorded.update({c.topic: 0 for c in reader.connections})
+        origin = log_origin(reader)
         for connection, stamp, raw in reader.messages():
             recorded[connection.topic] += 1
-            t = stamp * 1e-9
+            skew.add(connection.topic, connection.msgtype, stamp, raw)
+            t = (stamp - origin) * 1e-9
             end = max(end, t)
             if connection.topic not in wanted:
                 continue
@@ -100,4 +108,4 @@ def read_bag(path: Path, topics: InterfaceMap) -> BagSummary:
     stops = sum(1 for _, name in modes if name == SafetyMode.STOPPED.name.lower())
     return BagSummary(dict(sorted(recorded.items())), round(end, 6), factors, changes, accidents,
                       {k: round(v, 3) for k, v in sorted(in_mode.items())}, modes, cycle_time is not None, cycle_time,
-                      stops, metadata)
+                      stops, metadata, skew.skewed())

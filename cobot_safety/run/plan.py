@@ -8,7 +8,7 @@ twin's scenario type stays on the twin's side of the dependency line.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from cobot_safety.interface.topics import InterfaceMap
@@ -29,6 +29,7 @@ class RunPlan:
     compose: bool = False  # every node in this one process
     remaps: tuple[str, ...] = ()  # FROM:=TO, for every node
     discovery_timeout_s: float = 30.0
+    stamp_skew_limit: float = field(kw_only=True)  # config/nodes.yaml recording: the summary's skewed stamps [s]
 
     @property
     def kills(self) -> list[Fault]:

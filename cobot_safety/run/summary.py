@@ -7,6 +7,11 @@ instead of agreeing on some thirty string keys.  The JSON keys are the
 documented ones; a run whose bag is incomplete has no ``cycle_time``,
 ``safety_modes``, ``hard_stops`` and ``phase_changes`` (and ``factors`` and
 ``accidents`` are null), a run without ``--verify`` no ``verification``.
+
+``stamp_skew`` names the topics whose header stamps are further than
+config/nodes.yaml's ``recording.stamp_skew_limit`` from the time they were
+recorded (a device with another clock).  It is reported, not a failure: the
+figures and the verdicts come from log times, which the skew does not touch.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from cobot_safety.config.location import ConfigNotFound, config_dir
+from cobot_safety.record.stamps import StampSkew
 from cobot_safety.run.bag_summary import FactorOutcome, read_bag
 from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.outcome import RunOutcome
@@ -59,6 +65,7 @@ class RunSummary:
     hard_stops: int | None = None
     phase_changes: list[tuple[float, str, str]] | None = None  # (time, factor, phase)
     verification: dict[str, Any] | None = None  # the verifier's JSON, with --verify
+    stamp_skew: dict[str, StampSkew] | None = None  # topic -> its messages stamped off their log time
 
     @property
     def bag_read(self) -> bool:
@@ -81,7 +88,8 @@ class RunSummary:
             "factors": None if self.factors is None else {k: v.to_json() for k, v in sorted(self.factors.items())}}
         if self.bag_read:
             data.update(cycle_time=self.cycle_time, safety_modes=self.safety_modes, hard_stops=self.hard_stops,
-                        phase_changes=[list(c) for c in self.phase_changes or []])
+                        phase_changes=[list(c) for c in self.phase_changes or []],
+                        stamp_skew={k: v.to_json() for k, v in (self.stamp_skew or {}).items()})
         if self.verification is not None:
             data["verification"] = self.verification
         return data
@@ -90,6 +98,7 @@ class RunSummary:
     def from_json(cls, data: dict[str, Any]) -> RunSummary:
         factors = data["factors"]
         changes = data.get("phase_changes")
+        skew = data.get("stamp_skew")
         return cls(
             bag=data["bag"], seed=data["seed"], scenario=data["scenario"], controller=data["controller"],
             nodes=list(data["nodes"]), processes=data["processes"], composed=data["composed"], ok=data["ok"],
@@ -100,7 +109,8 @@ class RunSummary:
             factors=None if factors is None else {k: FactorOutcome(**v) for k, v in factors.items()},
             cycle_time=data.get("cycle_time"), safety_modes=data.get("safety_modes"), hard_stops=data.get("hard_stops"),
             phase_changes=None if changes is None else [(t, f, p) for t, f, p in changes],
-            verification=data.get("verification"))
+            verification=data.get("verification"),
+            stamp_skew=None if skew is None else {k: StampSkew.from_json(v) for k, v in skew.items()})
 
     def figures(self) -> dict[str, Any]:
         """The JSON of FIGURES (null where the bag did not give one)."""
@@ -125,6 +135,8 @@ class RunSummary:
             out.append("  safety modes: " + ", ".join(f"{k} {v:.1f} s" for k, v in (self.safety_modes or {}).items()))
         out.append(f"  bag: {self.bag} ({sum(self.recorded.values())} messages on {len(self.recorded)} topics, "
                    + ("nothing lost" if not self.lost else f"LOST {self.lost}") + ")")
+        for topic, skew in sorted((self.stamp_skew or {}).items()):
+            out.append(f"  stamp skew: {skew.describe(topic)}")
         if self.dropped:
             out.append("  left the run: " + "; ".join(f"{k}: {v}" for k, v in self.dropped.items()))
         return out
@@ -166,14 +178,15 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
     if not (snooper.get("complete") and bag.exists()):
         return RunSummary(**common, recorded=snooper.get("recorded", {}), cycle_completed=False,
                           lost={"bag": "incomplete: the snooper did not finish"}), []
-    read = read_bag(bag, plan.topics)
+    read = read_bag(bag, plan.topics, plan.stamp_skew_limit)
     published = snooper.get("published", {})
     lost = {t: n - read.recorded.get(t, 0) for t, n in published.items() if read.recorded.get(t, 0) != n}
     verification, report = _verify(bag, plan.checker) if plan.checker is not None else (None, [])
     return RunSummary(**common, recorded=read.recorded, lost=lost, cycle_completed=read.cycle_completed,
                       accidents=read.accidents, factors=dict(read.factors), cycle_time=read.cycle_time,
                       safety_modes=read.safety_modes, hard_stops=read.hard_stops,
-                      phase_changes=list(read.phase_changes), verification=verification), report
+                      phase_changes=list(read.phase_changes), verification=verification,
+                      stamp_skew=dict(read.stamp_skew)), report
 
 
 def _verify(bag: Path, checker: VerifyPlan) -> tuple[dict[str, Any], list[str]]:

@@ -14,6 +14,9 @@ with other topic names is read with that cell's interface file.  Variables:
 * ``cycle``, 1 once the process controller reports a completed cycle;
 * the times at which each sensor reported (for its liveness).
 
+Times are log times (the recorder's clock) relative to the bag's start, so a live bag
+(ROS time) verifies as a lockstep one (sim time from 0); header stamps are not read.
+
 Several values of one variable at one sim time (a controller turn passes
 through several phases in one step) are kept, a microsecond apart, so that
 no phase is lost to the zero-order hold.
@@ -87,7 +90,7 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
     from rosbags.rosbag2 import Reader
 
     from cobot_safety.interface.convert import model_initial
-    from cobot_safety.record.bags import typestore
+    from cobot_safety.record.bags import log_origin, typestore
 
     if not Path(bag).is_dir():
         raise BadBag(f"{bag}: expected a rosbag2 folder, found " + ("a file" if Path(bag).exists() else "nothing there"))
@@ -129,9 +132,10 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
                 if c.topic in wanted and c.msgtype != expected[c.topic]:
                     raise BadBag(f"{bag}: topic {c.topic}: expected messages of type {expected[c.topic]} "
                                  f"(the interface file), found {c.msgtype}")
+            origin = log_origin(reader)
             for connection, stamp, raw in reader.messages():
                 counts[connection.topic] += 1
-                t = stamp * 1e-9
+                t = (stamp - origin) * 1e-9
                 end = max(end, t)
                 topic = connection.topic
                 if topic not in wanted:

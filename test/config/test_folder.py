@@ -30,11 +30,14 @@ def test_the_deployed_nodes_settings_load() -> None:
     assert (settings.range_classifier.near, settings.range_classifier.close) == (2.0, 0.5)
     assert settings.range_classifier.reference_scans == 3
     assert (settings.safety_controller.sensor_timeout, settings.safety_controller.settle_time) == (0.5, 3.0)
+    assert settings.recording.stamp_skew_limit == 1.0
 
 
 @pytest.mark.parametrize(("old", "new", "message"), [
     ("  close: 0.5 ", "  close: 2.5 ", r"range_classifier.close: expected a close distance below the near distance"),
     ("  reference_scans: 3 ", "  reference_scans: 0 ", r"range_classifier.reference_scans: expected an integer >= 1"),
+    ("  stamp_skew_limit: 1.0 ", "  stamp_skew_limit: -1 ", r"recording.stamp_skew_limit: expected a number > 0"),
+    ("  stamp_skew_limit: 1.0 ", "  stamp_skew_limit: 1.0\n  stamp_skew: 2 ", r"recording.stamp_skew: expected one of"),
 ])
 def test_a_bad_nodes_file_is_refused_with_its_location(tmp_path, old, new, message) -> None:
     target = tmp_path / "nodes.yaml"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+from cobot_safety.record.stamps import StampSkew
 from cobot_safety.run.bag_summary import FactorOutcome
 from cobot_safety.run.summary import RunSummary
 
@@ -15,7 +16,7 @@ IDENTITY = dict(bag="runs/b", seed=1, scenario="U", controller="default", nodes=
 def complete(**changes: object) -> RunSummary:
     fields = dict(IDENTITY, recorded={"/clock": 417}, lost={}, cycle_completed=True, accidents=[],
                   factors={"HC": FactorOutcome(1, 1, 1)}, cycle_time=41.1, safety_modes={"ssmon": 30.0},
-                  hard_stops=0, phase_changes=[(1.5, "HC", "ACT")])
+                  hard_stops=0, phase_changes=[(1.5, "HC", "ACT")], stamp_skew={})
     return RunSummary(**{**fields, **changes})
 
 
@@ -25,7 +26,8 @@ def test_a_complete_summary_has_the_documented_keys_and_reads_back() -> None:
     assert sorted(data) == sorted(["bag", "seed", "scenario", "controller", "nodes", "processes", "composed", "ok",
                                    "reason", "sim_seconds", "wall_seconds", "run_wall_seconds", "real_time_factor",
                                    "dropped", "killed", "recorded", "lost", "cycle_completed", "accidents", "factors",
-                                   "cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification"])
+                                   "cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification",
+                                   "stamp_skew"])
     assert data["factors"] == {"HC": {"activated": 1, "mitigated": 1, "resumed": 1}}
     assert data["phase_changes"] == [[1.5, "HC", "ACT"]]
     assert RunSummary.from_json(data) == summary and summary.passed
@@ -36,8 +38,19 @@ def test_an_incomplete_bag_leaves_out_what_only_the_bag_gives() -> None:
                          cycle_completed=False)
     data = json.loads(summary.dumps())
     assert data["factors"] is None and data["accidents"] is None
-    assert not {"cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification"} & set(data)
+    assert not {"cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification", "stamp_skew"} & set(data)
     assert RunSummary.from_json(data) == summary and not summary.passed
+
+
+def test_skewed_stamps_are_reported_and_read_back_but_fail_nothing() -> None:
+    summary = complete(stamp_skew={"/cell/distance": StampSkew(messages=412, skewed=412, largest_s=3600.0)})
+    data = json.loads(summary.dumps())
+    assert data["stamp_skew"] == {"/cell/distance": {"messages": 412, "skewed": 412, "largest_s": 3600.0}}
+    assert RunSummary.from_json(data) == summary and summary.passed
+    assert ("  stamp skew: /cell/distance: 412 of 412 messages stamped up to 3600.0 s ahead of the receiver"
+            in summary.lines())
+    behind = complete(stamp_skew={"/scan": StampSkew(messages=10, skewed=3, largest_s=-2.5)})
+    assert "  stamp skew: /scan: 3 of 10 messages stamped up to 2.5 s behind the receiver" in behind.lines()
 
 
 def test_a_property_that_does_not_pass_fails_the_run() -> None:
