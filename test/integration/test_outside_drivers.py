@@ -3,6 +3,8 @@
 A best-effort LaserScan publisher (what many LiDAR drivers and simulator
 bridges offer) replaces the laser twin.  A reliable subscription would get
 nothing from it; the range classifier and the recorder must get its scans.
+It stamps them with its own wall clock inside a sim-time run: the summary
+reports those stamps (and the measurements that carry them) as skewed.
 """
 
 from __future__ import annotations
@@ -54,6 +56,15 @@ def test_an_outside_scanner_replaces_the_laser_twin(offered: str, tmp_path: Path
     assert [t for t in sent["stamps"] if recorded[0] <= t <= recorded[-1]] == recorded
     assert {stamp(m) for m in near} <= set(sent["stamps"])
     assert max(stamp(m) for m in near) >= recorded[0]
+    # Wall-clock stamps in a sim-time bag: reported per topic, nothing else is skewed.
+    skew = s["stamp_skew"]
+    wall_stamped = [m for m in distances if stamp(m) in set(sent["stamps"])]
+    assert set(skew) == {"/scan", "/cell/distance"}, skew
+    assert skew["/scan"]["messages"] == skew["/scan"]["skewed"] == len(scans)
+    assert skew["/cell/distance"]["skewed"] == len(wall_stamped) > 0
+    assert skew["/cell/distance"]["messages"] == len(distances)
+    # the largest offset is a wall-clock stamp less a log time of the run's sim time
+    assert min(recorded) - s["sim_seconds"] <= skew["/scan"]["largest_s"] <= max(recorded)
 
 
 def stamp(msg) -> float:
