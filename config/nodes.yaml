@@ -13,3 +13,6 @@ safety_controller:
   sensor_timeout: 0.6      # a sensor silent this long counts as a detection (and a fault); above the slowest heartbeat (the light barrier, 0.5 s)
   settle_time: 3.0         # the devices may take this long to report all effects of one process action
   heartbeat_rate: 20.0     # live: risk state at least this often (Hz); the devices' watchdogs wait for it
+
+recording:
+  stamp_skew_limit: 1.0    # a header stamp further than this from its message's log time is reported (a device's wrong clock)
