@@ -20,7 +20,7 @@ version: 1
 parameters:
   d: 0.5             # detection and belief bound, seconds of sim time (Formula 4; the paper used 0.25 ms in real time)
   comply: 1.0        # a device takes up a request of the safety controller within this
-  alive_within: 0.5  # a sensor reports at least this often
+  alive_within: 0.6  # a sensor reports at least this often: the safety controller's sensor_timeout (nodes.yaml)
 
 properties:
   # ---- HRW: the operator's arm and the robot on the shared workbench

@@ -19,7 +19,7 @@ FAULTS = {
     "accident": ({"accident_at": 4.0}, {"no_accident": ("FAIL", 4.0)}),
     "mode request never complied with": ({"mode_complies": False}, {"mode_compliance": ("FAIL", 3.4)}),
     "lamp request never complied with": ({"lamp_complies": False}, {"notification_compliance": ("FAIL", 3.4)}),
-    "light barrier falls silent": ({"light_barrier_until": 6.0}, {"sensors_alive": ("FAIL", 6.5)}),
+    "light barrier falls silent": ({"light_barrier_until": 6.0}, {"sensors_alive": ("FAIL", 6.6)}),  # + alive_within
     "cycle never completes": ({"cycle_at": None}, {"cycle": ("INCONCLUSIVE", None)}),
 }
 
