@@ -14,6 +14,11 @@ config/controllers/default.json); ``none`` runs without a controller;
 ``always-stop`` is the baseline that stops on any sensor trip.  A table synthesised from
 other model files than the loaded ones is refused at start (exit 2) unless
 ``--allow-model-mismatch``; at start the node logs the table's verified figures.
+
+Its settings are ROS parameters (cobot_safety.sim.parameters): ``sensor_timeout``,
+``settle_time`` and ``heartbeat_rate`` (defaults from config/nodes.yaml), and
+``controller`` and ``allow_model_mismatch``, whose defaults are the command-line
+options: an option and a ``-p`` that disagree are refused, not silently ranked.
 """
 
 from __future__ import annotations
@@ -47,6 +52,7 @@ from cobot_safety.interface.topics import Device
 from cobot_safety.node_common import add_common, fill
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.parameters import NON_NEGATIVE, POSITIVE, SWITCH, Mirrored, text
 from cobot_safety.sim.protocol import Phase
 
 
@@ -67,12 +73,24 @@ class SafetyControllerNode(NodeCore):
         self.cell = setup.cell
         self.bindings = bind(self.cell)
         settings = setup.nodes.safety_controller
-        chosen = load_policy(args.controller, setup.default_controller, self.cell, settings.settle_time)
+        sensor_timeout = self.parameter("sensor_timeout", settings.sensor_timeout, POSITIVE,
+                                        "seconds a sensor may be silent before it counts as a detection (and a fault)")
+        settle_time = self.parameter("settle_time", settings.settle_time, NON_NEGATIVE,
+                                     "seconds the devices may take to report all effects of one process action")
+        self.heartbeat_rate = self.parameter("heartbeat_rate", settings.heartbeat_rate, POSITIVE,
+                                             "live: the risk state is published at least this often (Hz)")
+        controller = self.parameter("controller", str(setup.default_controller),
+                                    text("a policy table file, 'none' or 'always-stop'"),
+                                    "the policy table (or a baseline) to run", Mirrored("--controller", args.controller))
+        allow_mismatch = self.parameter("allow_model_mismatch", False, SWITCH,
+                                        "run a policy table whose recorded model hashes differ from the loaded model's",
+                                        Mirrored(ALLOW_FLAG, True if args.allow_model_mismatch else None))
+        chosen = load_policy(controller, setup.default_controller, self.cell, settle_time)
         self.description, self.sha256 = chosen.description, chosen.sha256
         if chosen.table is not None:
             check_table_encodings(self.bindings, chosen.table.encodings, self.description)
-            self._check_model(chosen.table.meta, args.allow_model_mismatch)
-        self.layer = SafetyLayer(self.cell, chosen.policy, settings.sensor_timeout)
+            self._check_model(chosen.table.meta, allow_mismatch)
+        self.layer = SafetyLayer(self.cell, chosen.policy, sensor_timeout)
         monitored = self.cell.risk.interface.monitored
         self.status_topics: dict[str, str] = {}  # channel -> resolved topic, in the order of the monitored variables
         for var in monitored:
@@ -91,7 +109,6 @@ class SafetyControllerNode(NodeCore):
                                                   message_class(topic.type))
         self.risk = self.publisher(RiskState, setup.topic(Device.RISK_STATE))
         self.sensor_channels = {self.bindings[s].status.channel: s for s in self.layer.sensors}
-        self.heartbeat_rate = settings.heartbeat_rate
         self.last_risk: dict[str, Any] | None = None
         self.started = False
         self.log: list[str] = []

@@ -1,7 +1,9 @@
 """range_classifier: turns any LaserScan into a DistanceMeasurement (far, near, close).
 
 It reads nothing but the scans, so a real safety scanner's driver can replace
-the laser twin without a change here.
+the laser twin without a change here.  Its thresholds are ROS parameters
+(``near``, ``close``, ``reference_scans``, ``reference_tolerance``; defaults
+from config/nodes.yaml).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from cobot_safety.perception.core import RangeClassifier
 from cobot_safety.qos import DEVICE_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.parameters import COUNT, POSITIVE, ParameterError
 from cobot_safety.sim.protocol import Phase
 
 
@@ -31,7 +34,15 @@ class RangeClassifierNode(NodeCore):
         super().__init__(host)
         self.setup = setup = ConfigFolder.shared(args.config)
         rc = setup.nodes.range_classifier
-        self.core = RangeClassifier(rc.near, rc.close, rc.reference_scans, rc.reference_tolerance)
+        near = self.parameter("near", rc.near, POSITIVE, "m: an object closer than this is near")
+        close = self.parameter("close", rc.close, POSITIVE, "m: an object closer than this is close (below near)")
+        if not close < near:
+            raise ParameterError(self.get_name(), "close", f"a number below near ({near:g})", close)
+        scans = self.parameter("reference_scans", rc.reference_scans, COUNT,
+                               "the first scans teach the background contour (nobody may be in the cell)")
+        tolerance = self.parameter("reference_tolerance", rc.reference_tolerance, POSITIVE,
+                                   "m: a return this close to the background contour is background")
+        self.core = RangeClassifier(near, close, scans, tolerance)
         self.out = self.publisher(DistanceMeasurement, setup.topic(Channel.DISTANCE))
         self.t_scan = self.subscription(LaserScan, setup.topic(Device.SCAN), qos=DEVICE_QOS)
         self.sensor_id = args.sensor_id

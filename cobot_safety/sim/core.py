@@ -18,6 +18,7 @@ from typing import Any, Protocol
 
 from rclpy.qos import QoSProfile
 
+from cobot_safety.sim.parameters import POSITIVE, Check, Mirrored, declare
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.wire import PAYLOAD_QOS
 
@@ -88,6 +89,8 @@ class Host(Protocol):
 
     def get_logger(self) -> Any: ...
 
+    def declare_parameter(self, name: str, value: Any, descriptor: Any) -> Any: ...
+
 
 class NodeCore:
     """Base of every node of the cell.  Subclasses create endpoints through the host in their
@@ -119,6 +122,16 @@ class NodeCore:
 
     def get_logger(self) -> Any:
         return self.host.get_logger()
+
+    def parameter(self, name: str, default: Any, check: Check, description: str,
+                  mirrors: Mirrored | None = None) -> Any:
+        """A setting as a ROS parameter of the host: ``default`` (the config file's value) unless
+        set with ``-p``/``--params-file``; a value ``check`` refuses raises ParameterError."""
+        return declare(self.host, name, default, check, description, mirrors)
+
+    def live_rate(self, default_hz: float) -> float:
+        """A live timer's rate: the ROS parameter ``live_rate`` (default: the config file's)."""
+        return self.parameter("live_rate", default_hz, POSITIVE, "live: the node's turns per second of wall time (Hz)")
 
     # ------------------------------------------------------------ for subclasses
     def live_timing(self) -> LiveTiming:

@@ -1,7 +1,9 @@
 """Putting a core into its host: lockstep (the default) or live (``--live``).
 
 One function builds the node for a process of its own and for a composed
-run alike, so a node's command line means the same wherever it runs.
+run alike, so a node's command line means the same wherever it runs.  A ROS
+parameter the core refuses (cobot_safety.sim.parameters) ends the process
+with the parameter's name and exit status 2.
 """
 
 from __future__ import annotations
@@ -12,10 +14,12 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.sim.core import NodeCore
+from cobot_safety.sim.parameters import ParameterError
 from cobot_safety.sim.spin import StopFlag, flush, spin, write_summary
 
 LIVE_FLAG = "--live"
 LED_FLAG = "--live-lead"
+EXIT_BAD_PARAMETER = 2  # as run_graph's bad input
 
 
 def add_host_options(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -65,6 +69,9 @@ def hosted_process(parser: argparse.ArgumentParser, core_class: type[NodeCore], 
         if hasattr(host, "close"):
             host.close()
         flush(host.flush_publishers())
+    except ParameterError as exc:
+        print(f"{exc.node}: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_PARAMETER
     finally:
         if host is not None:
             if args.summary is not None:
