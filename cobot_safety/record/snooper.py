@@ -15,6 +15,8 @@ sent with what the bag holds.
 
 Storage: mcap (default) or sqlite3.  Metadata (custom data): the run's seed,
 scenario, waits, controller file and its SHA-256, step and command line.
+The bag folder and the storage are also the ROS parameters ``bag`` and
+``storage`` (an option and a ``-p`` that disagree are refused).
 """
 
 from __future__ import annotations
@@ -32,10 +34,12 @@ from cobot_safety.qos import offered_qos
 from cobot_safety.record.bags import typestore
 from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.parameters import Mirrored, one_of, text
 from cobot_safety.sim.protocol import CLOCK_TOPIC, Phase
 from cobot_safety.sim.wire import PAYLOAD_QOS, from_time_msg, sender_key
 
 IGNORED_PREFIXES = ("/twin/", "/rosout", "/parameter_events")
+STORAGES = ("mcap", "sqlite3")
 GRAPH_SCAN_S = 1.0
 
 
@@ -48,7 +52,11 @@ class SnooperNode(NodeCore):
         super().__init__(host)
         from rosbags.rosbag2 import StoragePlugin, Writer
 
-        self.final_path = Path(args.bag)
+        bag = self.parameter("bag", "", text("the bag folder to write (or --bag)"),
+                             "the bag folder to write (must not exist)", Mirrored("--bag", args.bag))
+        storage = self.parameter("storage", STORAGES[0], one_of(*STORAGES), "the bag's storage plugin",
+                                 Mirrored("--storage", args.storage))
+        self.final_path = Path(bag)
         if self.final_path.exists():
             raise FileExistsError(f"--bag: expected a path that does not exist yet, found {self.final_path}")
         # written inside a holding folder, under its final name (rosbags names the
@@ -57,7 +65,7 @@ class SnooperNode(NodeCore):
         shutil.rmtree(self.holding, ignore_errors=True)
         self.holding.mkdir(parents=True)
         self.partial = self.holding / self.final_path.name
-        plugin = StoragePlugin.MCAP if args.storage == "mcap" else StoragePlugin.SQLITE3
+        plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
         self.writer = Writer(self.partial, version=9, storage_plugin=plugin)
         for item in args.meta or []:
             key, _, value = item.partition("=")
@@ -176,8 +184,8 @@ NODE = SnooperNode
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--bag", required=True, help="the bag folder to write (must not exist)")
-    parser.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
+    parser.add_argument("--bag", default=None, help="the bag folder to write (must not exist; or the parameter bag)")
+    parser.add_argument("--storage", choices=STORAGES, default=None, help="default mcap (or the parameter storage)")
     parser.add_argument("--meta", action="append", help="KEY=VALUE custom data for the bag's metadata")
     parser.add_argument("--snapshots", type=Path, default=None, help="write a PNG of the cell at every change of risk phase")
     parser.add_argument("--config", type=Path, default=None)
