@@ -86,7 +86,7 @@ class OperatorNode(NodeCore):
         self.log: list[str] = []
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.setup.twin.live_rates["operator"])
+        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["operator"]))
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         robot = inbox.latest(self.t_robot)

@@ -63,7 +63,7 @@ class ProcessControllerNode(NodeCore):
         self.log: list[str] = []
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.setup.twin.live_rates["process_controller"])
+        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["process_controller"]))
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         robot, welder, mode = inbox.latest(self.t_robot), inbox.latest(self.t_welder), inbox.latest(self.t_mode)

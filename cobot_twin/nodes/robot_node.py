@@ -83,7 +83,7 @@ class RobotNode(NodeCore):
         self.first = True
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.setup.twin.live_rates["robot"])
+        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["robot"]))
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         topic = self.topic_of

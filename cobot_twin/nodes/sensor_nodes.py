@@ -40,7 +40,7 @@ class _SensorNode(NodeCore):
         self.t_humans = self.subscription(JointState, self.setup.topic(Device.HUMANS), sort_key=sender_key)
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.setup.twin.live_rates[self.default_name])
+        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates[self.default_name]))
 
     def _pose_scene(self, inbox: Any) -> None:
         joints = inbox.latest(self.t_joints)

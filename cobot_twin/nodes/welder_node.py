@@ -56,7 +56,7 @@ class WelderNode(NodeCore):
         self.first = True
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.setup.twin.live_rates["welder"])
+        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["welder"]))
 
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         requests = inbox.all(self.t_request)
