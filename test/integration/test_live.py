@@ -10,13 +10,16 @@ from __future__ import annotations
 import json
 import os
 import signal
+import subprocess
+import sys
 import time
 from pathlib import Path
 
+import pytest
 from live_run import LiveRun, log_times
 
 from cobot_safety.config.folder import ConfigFolder
-from cobot_safety.encodings import SafetyMode
+from cobot_safety.encodings import DistanceClass, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_twin.core.config.folder import TwinFolder
 
@@ -27,6 +30,7 @@ MODE_REQUEST = "/" + FOLDER.topic(Channel.MODE_REQUEST)
 SCAN = "/" + FOLDER.topic(Device.SCAN)
 MODE_STATUS = "/" + FOLDER.topic(Channel.MODE_STATUS)
 JOINTS = "/" + FOLDER.topic(Device.JOINT_STATES)
+DISTANCE = "/" + FOLDER.topic(Channel.DISTANCE)
 SENSOR_TIMEOUT = FOLDER.nodes.safety_controller.sensor_timeout
 HEARTBEAT_S = 1.0 / FOLDER.nodes.safety_controller.heartbeat_rate
 MARGIN_S = 0.1  # the issue's bound: the timeout plus this
@@ -114,3 +118,43 @@ def test_a_killed_controller_stops_the_robot_and_the_welder_within_the_watchdog(
     assert len({q for t, q in joints if t > trips[0] + 0.05}) <= 1, "and stands still after its watchdog tripped"
     welder = json.loads((kept / "welder.json").read_text())
     assert welder["watchdog_tripped"], welder
+
+
+@pytest.mark.parametrize(("offered", "ahead"), [("best-effort", 0.0), ("reliable", 3600.0)])
+def test_an_outside_scanner_replaces_the_laser_twin_live(offered: str, ahead: float, tmp_path: Path, ros_child_env,
+                                                          ros_domain) -> None:
+    """Separate processes; a LaserScan driver written here (best-effort like many LiDARs, or
+    reliable like sick_safetyscanners2 with a clock an hour ahead) replaces the laser twin: its
+    scans are classified (an object at 1.0 m is near), the bag holds them, and stamps far from
+    the receiver's clock are reported in the summary, not mixed in silently."""
+    sent_file = tmp_path / "scanner.json"
+    extra = (["--reliable"] if offered == "reliable" else []) + ["--ahead", f"{ahead:g}"]
+    scanner = subprocess.Popen([sys.executable, "-m", "best_effort_scanner", "--object-at", "1.0", "--background", "50",
+                                "--subscribers", "2",
+                                *extra, "--summary", str(sent_file)], env=ros_child_env, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+    bag = tmp_path / "bag"
+    run = LiveRun("--without", "laser_scanner", "--sim-limit", "5", "--bag", str(bag), "--domain-id", str(ros_domain),
+                  env=ros_child_env)
+    try:
+        code, s, log = run.finish(timeout=120)
+    finally:
+        run.kill()
+        scanner.terminate()
+        scanner.communicate(timeout=20)
+    assert s is not None, log[-4000:]
+    assert "incompatible" not in log.lower(), log[-4000:]
+    # the classifier and the recorder take the scans from the start of the run (the recorder finds
+    # the driver's topic in the graph): the stand-in sends 2 s of an empty cell from then on
+    scans = log_times(bag, SCAN)
+    assert scans and s["recorded"][SCAN] == len(scans)
+    assert {len(m.ranges) for _t, m in scans} == {json.loads(sent_file.read_text())["beams"]}
+    near = [m for _t, m in log_times(bag, DISTANCE) if m.classification == int(DistanceClass.NEAR)]
+    assert near and all(abs(m.distance - 1.0) < 0.01 for m in near)
+    skew = s["stamp_skew"]
+    if ahead:
+        assert set(skew) == {SCAN, DISTANCE}, skew  # the measurements carry the scans' stamps
+        assert skew[SCAN]["skewed"] == skew[SCAN]["messages"] == len(scans)
+        assert abs(skew[SCAN]["largest_s"] - ahead) < 5.0, skew
+    else:
+        assert skew == {}, skew

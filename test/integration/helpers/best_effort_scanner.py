@@ -3,10 +3,12 @@
 Shaped like the drivers the cell meets (many LiDAR drivers and simulator bridges):
 best-effort, volatile, depth 1, every scan stamped with the node's own clock's
 now() (wall time), on its own timer; it is not a member of the lockstep run.
---reliable makes it sick_safetyscanners2 (reliable, volatile, depth 1).
-The beams are the laser twin's (config/cell.yaml).  After it has a subscriber it
-sends --background scans of an empty cell (the classifier learns its contour
-from the first ones), then an object --object-at metres in front of it.
+--reliable makes it sick_safetyscanners2 (reliable, volatile, depth 1); --ahead S
+stamps every scan S seconds ahead of its clock (a driver whose clock is wrong).
+The beams are the laser twin's (config/cell.yaml).  Once it has --subscribers
+subscribers (default 1) it sends --background scans of an empty cell (the
+classifier learns its contour from the first ones), then an object --object-at
+metres in front of it.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import LaserScan
@@ -51,11 +54,12 @@ class BestEffortScanner(Node):
         return ranges
 
     def _tick(self) -> None:
-        if self._pub.get_subscription_count() > 0:
+        if self._pub.get_subscription_count() >= self.args.subscribers:
             self.after_match += 1
         laser = self.laser
         scan = LaserScan()
-        scan.header.stamp = self.get_clock().now().to_msg()
+        ahead = Duration(nanoseconds=round(self.args.ahead * 1e9))
+        scan.header.stamp = (self.get_clock().now() + ahead).to_msg()
         scan.header.frame_id = laser.frame_id
         scan.angle_min = laser.heading - laser.field_of_view / 2
         scan.angle_max = laser.heading + laser.field_of_view / 2
@@ -77,4 +81,7 @@ if __name__ == "__main__":
     parser.add_argument("--background", type=int, default=25, help="scans of the empty cell after the first match")
     parser.add_argument("--reliable", action="store_true", help="offer reliable delivery, as sick_safetyscanners2 does")
     parser.add_argument("--object-at", type=float, default=1.0, help="the object's distance [m]")
+    parser.add_argument("--subscribers", type=int, default=1,
+                        help="count the background scans from when this many subscribers are matched")
+    parser.add_argument("--ahead", type=float, default=0.0, help="stamp the scans this many seconds ahead [s]")
     raise SystemExit(node_process(parser, BestEffortScanner))
