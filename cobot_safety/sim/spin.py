@@ -1,4 +1,4 @@
-"""Spinning lockstep nodes: one process per node, or all of them in one (composed).
+"""Spinning hosted nodes: one process per node, or all of them in one (composed).
 
 rclpy's EventsExecutor is used: on this 2-core machine it delivers about
 fifteen times more callbacks per second than the SingleThreadedExecutor.  Its
