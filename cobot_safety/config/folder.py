@@ -108,6 +108,14 @@ class ConfigFolder:
     def topic(self, key: str) -> str:
         return self.topics[key].name
 
+    def use_interface(self, file: Path) -> InterfaceMap:
+        """Read the topics from ``file`` instead of the folder's interface.yaml, for every node of
+        this process that shares the folder (deploy --interface: a cell's own topic names).
+        Checked against the cell's model first (ModelError)."""
+        topics = load_interface(Path(file), self.cell)
+        self.loaded["topics"] = topics
+        return topics
+
 
 @lru_cache(maxsize=None)
 def _shared(cls: type[ConfigFolder], root: Path) -> ConfigFolder:

@@ -1,0 +1,139 @@
+"""`python -m cobot_safety.deploy` on a cell of stand-in drivers: real processes, real DDS, a real bag.
+
+The drivers (test/integration/helpers/cell_drivers.py) are shaped like the ones a real cell
+runs: a sick_safetyscanners2-like scanner (reliable, depth 1, now() stamps, 551 beams), the
+light curtain's PLC bridge and the process control's one request; the robot is the twin, run
+live on its own.  Deploy starts the safety controller, the range classifier and the recorder
+in one process, with no lead and on the environment's domain.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from twin_run import messages
+
+from cobot_safety.encodings import DistanceClass, SafetyMode
+
+DEPLOY = [sys.executable, "-m", "cobot_safety.deploy"]
+DRIVERS_TIMEOUT_S = 30
+STOP_TIMEOUT_S = 20
+
+
+def default_table() -> Path:
+    from cobot_safety.config.folder import ConfigFolder
+
+    return ConfigFolder.installed().default_controller
+
+
+def test_deploy_imports_no_twin_and_no_pybullet() -> None:
+    """A fresh interpreter that imports deploy (and with it every node it starts) holds neither."""
+    code = ("import json, sys, cobot_safety.deploy as d\n"
+            "print(json.dumps({'nodes': [m.__name__ for m in d.DEPLOYED],\n"
+            "                  'forbidden': sorted(m for m in sys.modules if m.split('.')[0] in ('cobot_twin', 'pybullet'))}))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr[-3000:]
+    found = json.loads(done.stdout.splitlines()[-1])
+    assert found["nodes"] == ["cobot_safety.controller.node", "cobot_safety.perception.node", "cobot_safety.record.snooper"]
+    assert found["forbidden"] == []
+
+
+def _table_of_another_model(tmp_path: Path) -> tuple[Path, str, str]:
+    data = json.loads(default_table().read_text())
+    actual = data["model"]["risk_model"]["sha256"]
+    data["model"]["risk_model"]["sha256"] = recorded = "e" * 64
+    table = tmp_path / "other-model.json"
+    table.write_text(json.dumps(data))
+    return table, recorded, actual
+
+
+@pytest.mark.parametrize("case", ["missing table", "another model", "bad remap", "bag exists", "missing interface"])
+def test_bad_input_is_refused_with_nothing_written(case: str, tmp_path: Path) -> None:
+    bag = tmp_path / "bag"
+    table, expected = default_table(), []
+    extra: list[str] = []
+    if case == "missing table":
+        table, expected = tmp_path / "nowhere.json", ["--controller", "nowhere.json"]
+    elif case == "another model":
+        table, recorded, actual = _table_of_another_model(tmp_path)
+        expected = [recorded, actual, "risk-model.yaml", "--allow-model-mismatch"]
+    elif case == "bad remap":
+        extra, expected = ["--remap", "scan=laser/scan"], ["--remap", "FROM:=TO", "'scan=laser/scan'"]
+    elif case == "bag exists":
+        bag.mkdir()
+        (bag / "keep.txt").write_text("mine")
+        expected = ["--bag", str(bag)]
+    else:
+        extra, expected = ["--interface", str(tmp_path / "cell.yaml")], ["--interface", "cell.yaml"]
+    done = subprocess.run([*DEPLOY, "--controller", str(table), "--bag", str(bag), *extra], capture_output=True,
+                          text=True, timeout=60, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    assert done.returncode == 2, done.stderr[-3000:]
+    assert "deploy: error:" in done.stderr and all(e in done.stderr for e in expected), done.stderr
+    assert "[deploy] started" not in done.stderr  # no node was started
+    assert not bag.with_name("bag.partial").exists()
+    if case == "bag exists":
+        assert [p.name for p in bag.iterdir()] == ["keep.txt"]  # left as it was
+    else:
+        assert not bag.exists()
+
+
+def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_path: Path, ros_child_env,
+                                                                         ros_domain) -> None:
+    from cobot_safety.record import bags
+
+    bag, drivers_file, table = tmp_path / "bag", tmp_path / "drivers.json", default_table()
+    robot = subprocess.Popen([sys.executable, "-m", "cobot_twin.nodes.robot_node", "--live"], env=ros_child_env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--bag", str(bag)], env=ros_child_env,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        drivers = subprocess.run([sys.executable, "-m", "cell_drivers", "--summary", str(drivers_file)],
+                                 env=ros_child_env, capture_output=True, text=True, timeout=DRIVERS_TIMEOUT_S)
+        deploy.send_signal(signal.SIGINT)
+        out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
+    finally:
+        for process in (deploy, robot):
+            if process.poll() is None:
+                process.terminate()
+                process.wait(timeout=STOP_TIMEOUT_S)
+    sent = json.loads(drivers_file.read_text())
+    assert drivers.returncode == 0 and sent["done"], (drivers.stderr[-2000:], err[-4000:], sent["decision"])
+    assert deploy.returncode == 0, err[-4000:]
+    assert f"ROS_DOMAIN_ID={ros_domain}" in err and "safety_controller, range_classifier, snooper" in err, err[-2000:]
+    assert "incompatible" not in err.lower(), err[-4000:]
+
+    # the decision came from the first scan with a person in it: the drivers held the next scan until it arrived
+    intrusion = sent["intrusion_stamp"]
+    first = sent["scans"].index(intrusion)
+    assert sent["decision"] is not None and sent["decision"]["scans_sent_before"] == first + 1, sent["decision"]
+
+    # the bag is complete (renamed from .partial, readable) and holds every scan the scanner sent
+    assert bag.is_dir() and not bag.with_name("bag.partial").exists(), out
+    assert "complete" in out
+    scans = [m for _t, _s, m in messages(bag, "/scan")]
+    assert [stamp(m) for m in scans] == sent["scans"]
+    assert {len(m.ranges) for m in scans} == {sent["beams"]}
+    distances = [m for _t, _s, m in messages(bag, "/cell/distance")]
+    near = [m for m in distances if m.classification == int(DistanceClass.NEAR)]
+    assert near and stamp(near[0]) == intrusion, [(stamp(m), m.classification) for m in distances]
+    assert all(m.classification == int(DistanceClass.FAR) for m in distances if stamp(m) < intrusion)
+    # ...and the controller's answer, stamped after that scan and before the next one
+    following = sent["scans"][first + 1]
+    answers = [m for _t, _s, m in messages(bag, "/safety/mode_request") if m.requester == "safety_controller"]
+    assert answers and intrusion <= stamp(answers[0]) < following, [(stamp(m), m.mode, m.reason) for m in answers]
+    assert answers[0].mode == int(SafetyMode.PFLIM), answers[0].reason  # the shipped table mitigates HS so
+    risk = [m for _t, _s, m in messages(bag, "/safety/risk_state")]
+    hs = [(stamp(m), dict(zip(m.factor_names, m.phases, strict=True))["HS"]) for m in risk]
+    assert all(phase == 0 for t, phase in hs if t < intrusion) and any(phase != 0 for t, phase in hs if t < following)
+    assert bags.custom_data(bag)[bags.META_CONTROLLER_SHA256] == hashlib.sha256(table.read_bytes()).hexdigest()
+
+
+def stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
