@@ -12,9 +12,11 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import selectors
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -25,6 +27,7 @@ from cobot_safety.encodings import DistanceClass, SafetyMode
 DEPLOY = [sys.executable, "-m", "cobot_safety.deploy"]
 DRIVERS_TIMEOUT_S = 30
 STOP_TIMEOUT_S = 20
+START_TIMEOUT_S = 30
 
 
 def default_table() -> Path:
@@ -137,3 +140,44 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
 
 def stamp(msg) -> float:
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def test_a_table_of_another_model_runs_when_allowed_stops_on_sigterm_and_the_bag_says_so(tmp_path: Path, ros_child_env) -> None:
+    from cobot_safety.record import bags
+
+    table, recorded, actual = _table_of_another_model(tmp_path)
+    bag = tmp_path / "bag"
+    deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--allow-model-mismatch", "--bag", str(bag)],
+                              env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        started = _wait_for_line(deploy, "[deploy] started")
+        deploy.send_signal(signal.SIGTERM)
+        out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
+    finally:
+        if deploy.poll() is None:
+            deploy.kill()
+            deploy.wait()
+    assert started and deploy.returncode == 0, err[-3000:]
+    assert "deploy: warning: --allow-model-mismatch" in started
+    assert "complete" in out and not bag.with_name("bag.partial").exists()
+    mismatch = bags.custom_data(bag)[bags.META_MODEL_MISMATCH]
+    assert recorded in mismatch and actual in mismatch and str(table) in mismatch
+
+
+def _wait_for_line(process: subprocess.Popen, text: str, timeout_s: float = START_TIMEOUT_S) -> str:
+    """stderr up to the first line holding ``text`` ("" if the process ends or the time is up first)."""
+    assert process.stderr is not None
+    seen: list[str] = []
+    deadline = time.monotonic() + timeout_s
+    with selectors.DefaultSelector() as selector:
+        selector.register(process.stderr, selectors.EVENT_READ)
+        while (left := deadline - time.monotonic()) > 0:
+            if not selector.select(timeout=left):
+                continue
+            line = process.stderr.readline()
+            if not line:
+                return ""
+            seen.append(line)
+            if text in line:
+                return "".join(seen)
+    return ""
