@@ -26,6 +26,7 @@ def test_expected_console_scripts_are_declared() -> None:
     assert {
         "cobot-launch",
         "cobot-run-graph",
+        "cobot-deploy",
         "cobot-synthesis",
         "cobot-clock",
         "cobot-robot-twin",
