@@ -49,6 +49,7 @@ EXIT_USAGE = 2
 # a table that cannot be read (TableError), a missing configuration (ConfigNotFound), a bad file
 BAD_INPUT = (ValueError, ModelError, OSError)
 PROG = "python -m cobot_safety.deploy"
+ROS_ARGS = "--ros-args"
 
 # The deployed nodes, in the order they start: the recorder last, so that nothing fails after
 # its bag exists.
@@ -183,29 +184,28 @@ def report(summaries: dict[str, Any], signal_number: int | None) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from rclpy.utilities import remove_ros_args
-
-    full = list(sys.argv if argv is None else [sys.argv[0], *argv])
-    command = full[1:]
-    args = parser().parse_args(remove_ros_args(full)[1:])
+    command = list(sys.argv[1:] if argv is None else argv)
+    # ours up to --ros-args, the rest for every node (not rclpy's filter: it would take the
+    # value of --remap FROM:=TO for a remap rule of its own)
+    cut = command.index(ROS_ARGS) if ROS_ARGS in command else len(command)
+    args = parser().parse_args(command[:cut])
     try:
         deployment = plan(args, command)
     except BAD_INPUT as exc:
         print(f"deploy: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    return run(deployment, full)
+    return run(deployment, command[cut:])
 
 
-def run(deployment: Deployment, full_argv: list[str]) -> int:
+def run(deployment: Deployment, ros_args: list[str]) -> int:
     """Start, spin until a signal, stop: the bag is complete when this returns."""
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
     signals = StopFlag()
     signals.install()
-    ros_args = [x for r in deployment.remaps for x in ("-r", r)]
-    rclpy_args = [*full_argv, "--ros-args", *ros_args] if ros_args else list(full_argv)
-    rclpy.init(args=rclpy_args, signal_handler_options=SignalHandlerOptions.NO)
+    remaps = [ROS_ARGS, *[x for r in deployment.remaps for x in ("-r", r)]] if deployment.remaps else []
+    rclpy.init(args=[PROG, *ros_args, *remaps], signal_handler_options=SignalHandlerOptions.NO)
     try:
         try:
             deployment.bag.parent.mkdir(parents=True, exist_ok=True)

@@ -89,15 +89,22 @@ def test_bad_input_is_refused_with_nothing_written(case: str, tmp_path: Path) ->
 
 def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_path: Path, ros_child_env,
                                                                          ros_domain) -> None:
+    """The cell's own topic names: the scanner's from an --interface file, the curtain's by --remap."""
     from cobot_safety.record import bags
 
     bag, drivers_file, table = tmp_path / "bag", tmp_path / "drivers.json", default_table()
+    interface = tmp_path / "interface.yaml"
+    shipped = default_table().parents[1] / "interface.yaml"
+    interface.write_text(shipped.read_text().replace("{topic: scan,", "{topic: sick/scan,"))
+    assert interface.read_text() != shipped.read_text()
     robot = subprocess.Popen([sys.executable, "-m", "cobot_twin.nodes.robot_node", "--live"], env=ros_child_env,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--bag", str(bag)], env=ros_child_env,
+    deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--bag", str(bag), "--interface", str(interface),
+                               "--remap", "cell/light_barrier:=plc/curtain"], env=ros_child_env,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        drivers = subprocess.run([sys.executable, "-m", "cell_drivers", "--summary", str(drivers_file)],
+        drivers = subprocess.run([sys.executable, "-m", "cell_drivers", "--summary", str(drivers_file),
+                                  "--scan-topic", "sick/scan", "--curtain-topic", "plc/curtain"],
                                  env=ros_child_env, capture_output=True, text=True, timeout=DRIVERS_TIMEOUT_S)
         deploy.send_signal(signal.SIGINT)
         out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
@@ -120,7 +127,7 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     # the bag is complete (renamed from .partial, readable) and holds every scan the scanner sent
     assert bag.is_dir() and not bag.with_name("bag.partial").exists(), out
     assert "complete" in out
-    scans = [m for _t, _s, m in messages(bag, "/scan")]
+    scans = [m for _t, _s, m in messages(bag, "/sick/scan")]
     assert [stamp(m) for m in scans] == sent["scans"]
     assert {len(m.ranges) for m in scans} == {sent["beams"]}
     distances = [m for _t, _s, m in messages(bag, "/cell/distance")]

@@ -60,8 +60,8 @@ class CellDrivers(Node):
         self.args = args
         sick = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.VOLATILE)
-        self.scan_pub = self.create_publisher(LaserScan, "scan", sick)
-        self.gate_pub = self.create_publisher(LightGateTrigger, "cell/light_barrier", 10)
+        self.scan_pub = self.create_publisher(LaserScan, args.scan_topic, sick)
+        self.gate_pub = self.create_publisher(LightGateTrigger, args.curtain_topic, 10)
         self.process_pub = self.create_publisher(RobotModeRequest, "robot/mode_request", PAYLOAD_QOS)
         self.reset_pub = self.create_publisher(OperatorNotification, "cell/reset", PAYLOAD_QOS)
         self.welder_pub = self.create_publisher(ActivityStatus, "welder/status", PAYLOAD_QOS)
@@ -194,6 +194,8 @@ def main() -> int:
     parser.add_argument("--object-at", type=float, default=1.0, help="the person's distance from the scanner [m]")
     parser.add_argument("--hold", type=float, default=0.5, help="longest wait for the decision [s], below sensor_timeout")
     parser.add_argument("--timeout", type=float, default=20.0, help="give up after this long [s]")
+    parser.add_argument("--scan-topic", default="scan", help="where the scanner driver publishes")
+    parser.add_argument("--curtain-topic", default="cell/light_barrier", help="where the PLC bridge publishes")
     parser.add_argument("--summary", type=Path, required=True)
     args = parser.parse_args()
     rclpy.init()
