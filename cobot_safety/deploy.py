@@ -82,7 +82,7 @@ class Deployment:
     remaps: tuple[str, ...]
     allow_model_mismatch: bool
     meta: dict[str, str] = field(default_factory=dict)  # the bag's custom data
-    reads: dict[str, str] = field(default_factory=dict)  # interface key -> topic, as the nodes see it
+    topics: dict[str, str] = field(default_factory=dict)  # interface key -> topic, as the nodes see it
 
 
 def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
@@ -161,17 +161,19 @@ def stop(hosts: list[Any]) -> dict[str, Any]:
 
 
 def announce(deployment: Deployment, hosts: list[Any]) -> None:
+    """What runs, on which domain, and the topics that matter most when wiring a cell."""
     domain = os.environ.get("ROS_DOMAIN_ID") or "0 (ROS_DOMAIN_ID is not set)"
     names = ", ".join(h.get_name() for h in hosts)
     print(f"[deploy] started {names} live on ROS_DOMAIN_ID={domain}", file=sys.stderr, flush=True)
     print(f"[deploy] policy table {deployment.controller}; recording {deployment.bag}", file=sys.stderr, flush=True)
     shown = (Device.SCAN, Channel.DISTANCE, Channel.LIGHT_BARRIER, Channel.ROBOT_STATUS, Channel.ROBOT_REQUEST,
              Channel.MODE_REQUEST, Device.RISK_STATE)
-    print("[deploy] reads and writes " + ", ".join(f"{k} on {deployment.reads[k]}" for k in shown if k in deployment.reads)
+    print("[deploy] topics: " + ", ".join(f"{k} {deployment.topics[k]}" for k in shown if k in deployment.topics)
           + "; Ctrl-C stops", file=sys.stderr, flush=True)
 
 
 def report(summaries: dict[str, Any], signal_number: int | None) -> list[str]:
+    """What the operator sees at the end: the bag, and the controller's last events."""
     recorder = summaries.get(snooper_node.NODE.default_name, {})
     recorded = recorder.get("recorded", {})
     why = f"signal {signal_number}" if signal_number is not None else "request"
