@@ -42,6 +42,7 @@ from cobot_safety.model.source import ModelError
 from cobot_safety.perception import node as classifier_node
 from cobot_safety.record import bags
 from cobot_safety.record import snooper as snooper_node
+from cobot_safety.record.stamps import stamp_skew
 from cobot_safety.sim.hosting import LIVE_FLAG, add_host_options, make_hosted
 from cobot_safety.sim.spin import StopFlag, spin
 
@@ -83,6 +84,7 @@ class Deployment:
     allow_model_mismatch: bool
     meta: dict[str, str] = field(default_factory=dict)  # the bag's custom data
     topics: dict[str, str] = field(default_factory=dict)  # interface key -> topic, as the nodes see it
+    stamp_skew_limit: float = 1.0  # config/nodes.yaml recording.stamp_skew_limit: stamps further off are reported
 
 
 def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
@@ -109,7 +111,8 @@ def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
         print(f"deploy: warning: {ALLOW_FLAG}: {message}", file=sys.stderr, flush=True)
         meta[bags.META_MODEL_MISMATCH] = message
     return Deployment(args.controller, args.config, bag, args.storage, tuple(args.remap),
-                      bool(mismatches), meta, {key: t.name for key, t in topics.topics.items()})
+                      bool(mismatches), meta, {key: t.name for key, t in topics.topics.items()},
+                      folder.nodes.recording.stamp_skew_limit)
 
 
 def node_args(deployment: Deployment) -> dict[str, list[str]]:
@@ -172,14 +175,18 @@ def announce(deployment: Deployment, hosts: list[Any]) -> None:
           + "; Ctrl-C stops", file=sys.stderr, flush=True)
 
 
-def report(summaries: dict[str, Any], signal_number: int | None) -> list[str]:
-    """What the operator sees at the end: the bag, and the controller's last events."""
+def report(summaries: dict[str, Any], signal_number: int | None, skew_limit_s: float) -> list[str]:
+    """What the operator sees at the end: the bag, the drivers whose stamps are far from this
+    computer's clock, and the controller's last events."""
     recorder = summaries.get(snooper_node.NODE.default_name, {})
     recorded = recorder.get("recorded", {})
     why = f"signal {signal_number}" if signal_number is not None else "request"
     lines = [f"[deploy] stopped by {why}; bag {recorder.get('bag')} "
              f"{'complete' if recorder.get('complete') else 'INCOMPLETE'}: "
              f"{sum(recorded.values())} messages on {len(recorded)} topics"]
+    if recorder.get("complete"):
+        skewed = stamp_skew(Path(recorder["bag"]), skew_limit_s)
+        lines += [f"[deploy]   stamp skew: {skew.describe(topic)}" for topic, skew in skewed.items()]
     controller = summaries.get(controller_node.NODE.default_name, {})
     lines += [f"[deploy]   {line}" for line in controller.get("log", [])[-10:]]
     return lines
@@ -220,7 +227,7 @@ def run(deployment: Deployment, ros_args: list[str]) -> int:
             spin(hosts, signals)
         finally:
             summaries = stop(hosts)
-        print("\n".join(report(summaries, signals.signal)), flush=True)
+        print("\n".join(report(summaries, signals.signal, deployment.stamp_skew_limit)), flush=True)
     finally:
         rclpy.try_shutdown()
     return 0
