@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -34,6 +35,7 @@ DISTANCE = "/" + FOLDER.topic(Channel.DISTANCE)
 SENSOR_TIMEOUT = FOLDER.nodes.safety_controller.sensor_timeout
 HEARTBEAT_S = 1.0 / FOLDER.nodes.safety_controller.heartbeat_rate
 MARGIN_S = 0.1  # the bound: the timeout plus this
+DETECTION = re.compile(r"\[INFO\] \[([0-9.]+)\] \[safety_controller\]: sensor rngDet silent for more than")
 
 
 def test_a_live_run_decides_on_arrival_and_beats(tmp_path: Path, ros_child_env, ros_domain) -> None:
@@ -81,13 +83,17 @@ def test_a_hung_laser_scanner_is_a_detection_within_the_timeout(tmp_path: Path, 
         run.kill()
     assert code == 0 and s is not None, log[-4000:]
     scans = [t for t, _m in log_times(bag, SCAN)]
-    stops = [(t, m) for t, m in log_times(bag, MODE_REQUEST) if m.mode == int(SafetyMode.STOPPED)]
     # the scanner's gap: the longest silence between two scans in the bag
     gap, (last, resumed) = max((b - a, (a, b)) for a, b in zip(scans, scans[1:], strict=False))
     assert gap > SENSOR_TIMEOUT, gap
-    reaction = [t for t, m in stops if last < t < resumed]
-    assert reaction, [(t - last, m.reason) for t, m in stops]
-    assert reaction[0] - last <= SENSOR_TIMEOUT + MARGIN_S, reaction[0] - last
+    # the detection: the controller's log line, stamped with the ROS (wall) time it was decided at
+    detected = [float(m.group(1)) for m in DETECTION.finditer(log) if last < float(m.group(1)) < resumed]
+    assert detected and detected[0] - last <= SENSOR_TIMEOUT + MARGIN_S, (detected, last, log[-3000:])
+    # the protective stop: requested then, or already in force
+    stopped = int(SafetyMode.STOPPED)
+    requests = [t for t, m in log_times(bag, MODE_REQUEST) if m.mode == stopped and last < t <= detected[0] + MARGIN_S]
+    modes = [m.mode for t, m in log_times(bag, MODE_STATUS) if t <= detected[0] + MARGIN_S]
+    assert requests or modes[-1:] == [stopped], (requests, modes[-5:])
 
 
 def test_a_killed_controller_stops_the_robot_and_the_welder_within_the_watchdog(tmp_path: Path, ros_child_env,
