@@ -44,7 +44,7 @@ from cobot_safety.sim.protocol import (
     Phase,
     step_topic,
 )
-from cobot_safety.sim.spin import StopFlag, flush, spin, write_summary
+from cobot_safety.sim.spin import StopFlag, flush, spin, teardown, write_summary
 from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, to_time_msg
 
 GRAPH_CHECK_AFTER_S = 0.5  # waiting this long for an ack: look whether the member still exists
@@ -244,8 +244,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if args.summary is not None:
             write_summary(args.summary, node.summary())
-        node.destroy_node()
-        rclpy.try_shutdown()
+        teardown(node)
     if node.finished is None:
         return 130 if stop.signal else 1
     return 0 if node.finished.ok else 3

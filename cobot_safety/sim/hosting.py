@@ -15,7 +15,7 @@ from typing import Any
 
 from cobot_safety.sim.core import NodeCore
 from cobot_safety.sim.parameters import ParameterError
-from cobot_safety.sim.spin import StopFlag, exit_status, flush, spin, write_summary
+from cobot_safety.sim.spin import StopFlag, exit_status, flush, spin, teardown, write_summary
 
 LIVE_FLAG = "--live"
 LED_FLAG = "--live-lead"
@@ -73,9 +73,7 @@ def hosted_process(parser: argparse.ArgumentParser, core_class: type[NodeCore], 
         print(f"{exc.node}: error: {exc}", file=sys.stderr)
         return EXIT_BAD_PARAMETER
     finally:
-        if host is not None:
-            if args.summary is not None:
-                write_summary(args.summary, host.summary())
-            host.destroy_node()
-        rclpy.try_shutdown()
+        if host is not None and args.summary is not None:
+            write_summary(args.summary, host.summary())
+        teardown(host)
     return exit_status(stop, host)

@@ -21,6 +21,7 @@ from typing import Any
 from cobot_safety.files import write_atomic
 
 SLICE_S = 0.02
+TEARDOWN_S = 3.0  # within the launcher's grace after SIGINT
 DUMP_SIGNAL = signal.SIGUSR1  # the launcher sends it before SIGKILL: every thread's stack to stderr
 
 
@@ -120,11 +121,9 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
         spin([node], stop)
         flush(getattr(node, "flush_publishers", lambda: [])())
     finally:
-        if node is not None:
-            if args.summary is not None:
-                write_summary(args.summary, node.summary())
-            node.destroy_node()
-        rclpy.try_shutdown()
+        if node is not None and args.summary is not None:
+            write_summary(args.summary, node.summary())
+        teardown(node)
     return exit_status(stop, node)
 
 
@@ -133,6 +132,25 @@ def exit_status(stop: StopFlag, node: Any) -> int:
     launcher tells that from finishing; its own SIGINT at shutdown counts as clean)."""
     unfinished = stop.signal is not None and not getattr(node, "finished", True)
     return 128 + stop.signal if unfinished else 0
+
+
+def teardown(node: Any) -> None:
+    """Destroy the node and shut rclpy down, in at most TEARDOWN_S.
+
+    rclpy's teardown can hang inside DDS (destroying a publisher or the node)
+    after a node's work is done; the launcher would then SIGKILL the node and
+    fail a run whose bag and summary are complete.  Bounded, a hung teardown
+    ends the process after TEARDOWN_S with every thread's stack on stderr
+    (faulthandler's timer is a C thread: it fires even when the hang holds the GIL)."""
+    import rclpy
+
+    faulthandler.dump_traceback_later(TEARDOWN_S, exit=True)
+    try:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    finally:
+        faulthandler.cancel_dump_traceback_later()
 
 
 def write_summary(path: Path, data: dict[str, Any]) -> None:

@@ -24,13 +24,17 @@ from pathlib import Path
 from cobot_safety.run.summary import RunSummary
 
 
-def run(mode: str, seed: int, folder: Path) -> tuple[int, RunSummary | None, float]:
+def run(mode: str, seed: int, folder: Path, logs: Path | None) -> tuple[int, RunSummary | None, float]:
     args = [sys.executable, "-m", "cobot_safety.run_graph", "--json", "--verify", "--seed", str(seed),
             "--bag", str(folder / f"{mode}-{seed}")]
     args += {"separate": ["--live"], "compose": ["--live", "--compose"], "lockstep": ["--compose"]}[mode]
     began = time.monotonic()
     done = subprocess.run(args, capture_output=True, text=True, timeout=900)
     wall = time.monotonic() - began
+    if logs is not None and done.returncode != 0:
+        logs.mkdir(parents=True, exist_ok=True)
+        (logs / f"{mode}-{seed}.log").write_text(done.stderr)
+        print(f"{mode} seed {seed}: exit {done.returncode}, its log in {logs / f'{mode}-{seed}.log'}", file=sys.stderr)
     lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
     if not lines:
         print(f"{mode} seed {seed}: run_graph exit {done.returncode}, no summary:\n{done.stderr[-3000:]}", file=sys.stderr)
@@ -55,12 +59,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", default="1", help="comma-separated seeds")
     parser.add_argument("--modes", default="separate,compose,lockstep")
+    parser.add_argument("--logs", type=Path, default=None, help="keep the log of every failed run in this folder")
     args = parser.parse_args()
     print("mode      seed  exit  cycle  factors (activated/mitigated/resumed)  accidents  messages  verify  wall")
     with tempfile.TemporaryDirectory(prefix="bench-live-") as tmp:
         for seed in (int(x) for x in args.seeds.split(",")):
             for mode in args.modes.split(","):
-                print(row(mode, seed, *run(mode, seed, Path(tmp))), flush=True)
+                print(row(mode, seed, *run(mode, seed, Path(tmp), args.logs)), flush=True)
 
 
 if __name__ == "__main__":
