@@ -16,7 +16,6 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
 from live_run import LiveRun, log_times
 
 from cobot_safety.config.folder import ConfigFolder
@@ -126,19 +125,16 @@ def test_a_killed_controller_stops_the_robot_and_the_welder_within_the_watchdog(
     assert welder["watchdog_tripped"], welder
 
 
-@pytest.mark.parametrize(("offered", "ahead"), [("best-effort", 0.0), ("reliable", 3600.0)])
-def test_an_outside_scanner_replaces_the_laser_twin_live(offered: str, ahead: float, tmp_path: Path, ros_child_env,
-                                                          ros_domain) -> None:
-    """Separate processes; a LaserScan driver written here (best-effort like many LiDARs, or
-    reliable like sick_safetyscanners2 with a clock an hour ahead) replaces the laser twin: its
-    scans are classified (an object at 1.0 m is near), the bag holds them, and stamps far from
-    the receiver's clock are reported in the summary, not mixed in silently."""
+def test_an_outside_scanner_replaces_the_laser_twin_live(tmp_path: Path, ros_child_env, ros_domain) -> None:
+    """Separate processes; a LaserScan driver written here, best-effort like many LiDARs and with a
+    clock an hour ahead, replaces the laser twin: its scans are classified (an object at 1.0 m is
+    near), the bag holds them, and the stamps far from the receiver's clock are reported in the
+    summary, not mixed in silently (a driver with a right clock has none: test/record/test_stamps.py)."""
+    ahead = 3600.0
     sent_file = tmp_path / "scanner.json"
-    extra = (["--reliable"] if offered == "reliable" else []) + ["--ahead", f"{ahead:g}"]
     scanner = subprocess.Popen([sys.executable, "-m", "best_effort_scanner", "--object-at", "1.0", "--background", "50",
-                                "--subscribers", "2",
-                                *extra, "--summary", str(sent_file)], env=ros_child_env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
+                                "--subscribers", "2", "--ahead", f"{ahead:g}", "--summary", str(sent_file)],
+                               env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     bag = tmp_path / "bag"
     run = LiveRun("--without", "laser_scanner", "--sim-limit", "5", "--bag", str(bag), "--domain-id", str(ros_domain),
                   env=ros_child_env)
@@ -158,9 +154,6 @@ def test_an_outside_scanner_replaces_the_laser_twin_live(offered: str, ahead: fl
     near = [m for _t, m in log_times(bag, DISTANCE) if m.classification == int(DistanceClass.NEAR)]
     assert near and all(abs(m.distance - 1.0) < 0.01 for m in near)
     skew = s["stamp_skew"]
-    if ahead:
-        assert set(skew) == {SCAN, DISTANCE}, skew  # the measurements carry the scans' stamps
-        assert skew[SCAN]["skewed"] == skew[SCAN]["messages"] == len(scans)
-        assert abs(skew[SCAN]["largest_s"] - ahead) < 5.0, skew
-    else:
-        assert skew == {}, skew
+    assert set(skew) == {SCAN, DISTANCE}, skew  # the measurements carry the scans' stamps
+    assert skew[SCAN]["skewed"] == skew[SCAN]["messages"] == len(scans)
+    assert abs(skew[SCAN]["largest_s"] - ahead) < 5.0, skew
