@@ -6,7 +6,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.topic_endpoint_info import TopicEndpointInfo
 
 from cobot_safety.qos import DEVICE_QOS, offered_qos
-from cobot_safety.sim.member import LATCHED_QOS, PAYLOAD_QOS
+from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS
 
 BEST_EFFORT_DRIVER = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)
 RELIABLE_DRIVER = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)  # sick_safetyscanners2's scan

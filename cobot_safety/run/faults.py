@@ -49,7 +49,7 @@ class SimTimeWatcher:
         from rclpy.signals import SignalHandlerOptions
         from rosgraph_msgs.msg import Clock
 
-        from cobot_safety.sim.member import PAYLOAD_QOS, from_time_msg
+        from cobot_safety.sim.wire import PAYLOAD_QOS, from_time_msg
 
         self.now = 0.0
         self._context = Context()

@@ -10,12 +10,11 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import Any
 
 from cobot_safety.sim.core import NodeCore
 from cobot_safety.sim.parameters import ParameterError
-from cobot_safety.sim.spin import StopFlag, exit_status, flush, spin, teardown, write_summary
+from cobot_safety.sim.spin import node_process
 
 LIVE_FLAG = "--live"
 LED_FLAG = "--live-lead"
@@ -50,30 +49,11 @@ def make_hosted(core_class: type[NodeCore], args: argparse.Namespace, name: str 
 
 
 def hosted_process(parser: argparse.ArgumentParser, core_class: type[NodeCore], argv: list[str] | None = None) -> int:
-    """The main of a node process: parse, init rclpy without its signal handlers, spin, summarise."""
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
-    from rclpy.utilities import remove_ros_args
-
-    full = list(sys.argv if argv is None else [sys.argv[0], *argv])
+    """The main of a node process (spin.node_process) with its core in the host its flags ask for;
+    a refused parameter exits 2, naming it."""
     add_host_options(parser)
-    parser.add_argument("--summary", type=Path, default=None, help="write a JSON summary of the node's run here")
-    args = parser.parse_args(remove_ros_args(full)[1:])
-    stop = StopFlag()
-    stop.install()
-    rclpy.init(args=full, signal_handler_options=SignalHandlerOptions.NO)
-    host = None
     try:
-        host = make_hosted(core_class, args)
-        spin([host], stop)
-        if hasattr(host, "close"):
-            host.close()
-        flush(host.flush_publishers())
+        return node_process(parser, lambda args: make_hosted(core_class, args), argv)
     except ParameterError as exc:
         print(f"{exc.node}: error: {exc}", file=sys.stderr)
         return EXIT_BAD_PARAMETER
-    finally:
-        if host is not None and args.summary is not None:
-            write_summary(args.summary, host.summary())
-        teardown(host)
-    return exit_status(stop, host)

@@ -17,23 +17,18 @@ process.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 from cobot_msgs.msg import SimStep, StepAck
-from rclpy.node import Node
-from rclpy.qos import QoSProfile
 
 from cobot_safety.encodings import AckKind, StepKind
-from cobot_safety.qos import incompatible_qos_logged
 from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
-from cobot_safety.sim.crash import CrashGuard
-from cobot_safety.sim.member import CountingPublisher, type_name
-from cobot_safety.sim.protocol import ACK_TOPIC, CONTROL_TOPIC, EVERYTHING, InputGate
-from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS
+from cobot_safety.sim.host_base import HostNode, type_name
+from cobot_safety.sim.protocol import ACK_TOPIC, CONTROL_TOPIC, EVERYTHING
+from cobot_safety.sim.wire import LATCHED_QOS
 
 
-class LiveHost(CrashGuard, Node):
+class LiveHost(HostNode):
     """Hosts one core live.  ``attach`` the core once it has created its endpoints, then
     ``declare()`` (with a lead) or ``start()`` (without).  A callback that raises marks the
     node crashed (CrashGuard)."""
@@ -41,13 +36,7 @@ class LiveHost(CrashGuard, Node):
     def __init__(self, name: str, led: bool, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
         self.led = led
-        self.core: NodeCore | None = None
         self.timing: LiveTiming | None = None
-        self._counted: dict[str, CountingPublisher] = {}
-        self._subs: dict[str, Any] = {}
-        self._sort_keys: dict[str, Callable[[Any], Any] | None] = {}
-        self._buffers: dict[str, list[Any]] = {}
-        self._gate = InputGate()
         self._timer: Any = None
         self._running = False
         self._match: SimStep | None = None
@@ -62,26 +51,6 @@ class LiveHost(CrashGuard, Node):
         if led:
             self._ack = self.create_publisher(StepAck, ACK_TOPIC, LATCHED_QOS)
             self.create_subscription(SimStep, CONTROL_TOPIC, self._on_control, LATCHED_QOS)
-
-    # ------------------------------------------------------------ endpoints
-    def publisher(self, msg_type: Any, topic: str) -> CountingPublisher:
-        pub = CountingPublisher(self.create_publisher(msg_type, topic, PAYLOAD_QOS))
-        self._counted[pub.topic] = pub
-        return pub
-
-    def subscription(self, msg_type: Any, topic: str, sort_key: Callable[[Any], Any] | None = None,
-                     raw: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> str:
-        holder: dict[str, str] = {}
-
-        def arrived(msg: Any) -> None:
-            self._arrived(holder["name"], msg)
-
-        told = incompatible_qos_logged(self.get_logger(), self.resolve_topic_name(topic))
-        sub = self.create_subscription(msg_type, topic, arrived, qos, raw=raw, event_callbacks=told)
-        holder["name"] = sub.topic_name
-        self._subs[sub.topic_name] = sub
-        self._sort_keys[sub.topic_name] = sort_key
-        return sub.topic_name
 
     def attach(self, core: NodeCore) -> None:
         self.core = core
@@ -127,15 +96,6 @@ class LiveHost(CrashGuard, Node):
         self.core.on_step(info, inbox)
         self.turns += 1
         self.arrival_turns += 0 if heartbeat else 1
-
-    def _take_inbox(self) -> Inbox:
-        items: dict[str, list[Any]] = {}
-        for topic, buffered in self._buffers.items():
-            if buffered:
-                key = self._sort_keys.get(topic)
-                items[topic] = sorted(buffered, key=key) if key is not None else list(buffered)
-        self._buffers = {}
-        return Inbox(list(self._subs), items)
 
     # ------------------------------------------------------------ the lead's protocol
     def _new_ack(self, kind: AckKind) -> StepAck:
@@ -192,12 +152,7 @@ class LiveHost(CrashGuard, Node):
             self.core.on_poll()
         if self._match is None or self._matched_sent:
             return
-        msg = self._match
-        subs = dict(zip(msg.topics, msg.counts, strict=True))
-        pubs = dict(zip(msg.topics, msg.publishers, strict=True))
-        if any(p.matched() < subs.get(t, 0) for t, p in self._counted.items()):
-            return
-        if any(s.get_publisher_count() < pubs.get(t, 0) for t, s in self._subs.items()):
+        if not self._endpoints_matched(self._match):
             return
         self._ack.publish(self._new_ack(AckKind.MATCHED))
         self._matched_sent = True
@@ -213,13 +168,8 @@ class LiveHost(CrashGuard, Node):
     def flush_publishers(self) -> list[Any]:
         return [self._ack] if self.led else []
 
-    def destroy_node(self) -> None:
-        if self.core is not None:
-            self.core.on_destroy()
-        super().destroy_node()
-
     def summary(self) -> dict[str, Any]:
         mine = {"node": self.get_name(), "host": "live", "turns": self.turns, "arrival_turns": self.arrival_turns,
-                "stopped_cleanly": self.stopped_cleanly, "published": {t: p.count for t, p in self._counted.items()},
+                "stopped_cleanly": self.stopped_cleanly, "published": self._published(),
                 "received": dict(self._gate.received)}
         return {**mine, **(self.core.summary() if self.core is not None else {})}

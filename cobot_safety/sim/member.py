@@ -14,69 +14,32 @@ every acknowledgement.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from typing import Any
 
 from builtin_interfaces.msg import Time as TimeMsg
 from cobot_msgs.msg import SimStep, StepAck
-from rclpy.node import Node
-from rclpy.qos import QoSProfile
 from rclpy.time import Time
 
 from cobot_safety.encodings import AckKind, StepKind
-from cobot_safety.qos import incompatible_qos_logged
-from cobot_safety.sim.core import Inbox, NodeCore, StepInfo
-from cobot_safety.sim.crash import CrashGuard
+from cobot_safety.sim.core import NodeCore, StepInfo
+from cobot_safety.sim.host_base import HostNode, type_name
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CONTROL_TOPIC,
     EVERYTHING,
-    InputGate,
     Phase,
     step_topic,
 )
-from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, from_time_msg, to_time_msg
+from cobot_safety.sim.wire import LATCHED_QOS, STEP_QOS, from_time_msg, to_time_msg
 
 
-def type_name(msg_type: Any) -> str:
-    """'pkg/msg/Name' of an rclpy message class."""
-    module = msg_type.__module__.split(".")[0]
-    return f"{module}/msg/{msg_type.__name__}"
-
-
-class CountingPublisher:
-    """A publisher whose messages the clock learns about."""
-
-    def __init__(self, publisher: Any) -> None:
-        self._pub = publisher
-        self.topic = publisher.topic_name
-        self.count = 0
-
-    @property
-    def msg_type(self) -> Any:
-        return self._pub.msg_type
-
-    def publish(self, msg: Any) -> None:
-        self._pub.publish(msg)
-        self.count += 1
-
-    def matched(self) -> int:
-        return self._pub.get_subscription_count()
-
-
-class LockstepHost(CrashGuard, Node):
+class LockstepHost(HostNode):
     """Hosts one core in the lockstep run.  ``attach`` the core once it has created its
     endpoints, then ``declare()``.  A callback that raises marks the node crashed (CrashGuard)."""
 
     def __init__(self, name: str, phase: Phase, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
         self.phase = phase
-        self.core: NodeCore | None = None
-        self._counted: dict[str, CountingPublisher] = {}
-        self._buffered_subs: dict[str, Any] = {}
-        self._sort_keys: dict[str, Callable[[Any], Any] | None] = {}
-        self._buffers: dict[str, list[Any]] = {}
-        self._gate = InputGate()
         self._pending: SimStep | None = None
         self._match: SimStep | None = None
         self._stopping: SimStep | None = None
@@ -94,39 +57,20 @@ class LockstepHost(CrashGuard, Node):
         self._step_sub = self.create_subscription(SimStep, step_topic(self.phase), self._on_step_msg, STEP_QOS)
 
     # ------------------------------------------------------------ endpoints
-    def publisher(self, msg_type: Any, topic: str) -> CountingPublisher:
-        pub = CountingPublisher(self.create_publisher(msg_type, topic, PAYLOAD_QOS))
-        self._counted[pub.topic] = pub
-        return pub
-
-    def subscription(self, msg_type: Any, topic: str, sort_key: Callable[[Any], Any] | None = None,
-                     raw: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> str:
-        """Buffer messages of ``topic`` for ``on_step``; returns the resolved topic name.  ``qos``:
-        DEVICE_QOS for a device's topic, which a driver outside the run may publish best-effort."""
-        holder: dict[str, str] = {}
-
-        def arrived(msg: Any) -> None:
-            name = holder["name"]
-            self._buffers.setdefault(name, []).append(msg)
-            self._gate.arrived(name)
-            if self._pending is not None:
-                self._try_run()
-            elif self._stopping is not None:
-                self._try_stop()
-
-        told = incompatible_qos_logged(self.get_logger(), self.resolve_topic_name(topic))
-        sub = self.create_subscription(msg_type, topic, arrived, qos, raw=raw, event_callbacks=told)
-        holder["name"] = sub.topic_name
-        self._buffered_subs[sub.topic_name] = sub
-        self._sort_keys[sub.topic_name] = sort_key
-        return sub.topic_name
+    def _arrived(self, topic: str, msg: Any) -> None:
+        self._buffers.setdefault(topic, []).append(msg)
+        self._gate.arrived(topic)
+        if self._pending is not None:
+            self._try_run()
+        elif self._stopping is not None:
+            self._try_stop()
 
     def attach(self, core: NodeCore) -> None:
         self.core = core
 
     def declared_subscriptions(self) -> list[str]:
         assert self.core is not None
-        return [EVERYTHING] if self.core.records_everything else list(self._buffered_subs)
+        return [EVERYTHING] if self.core.records_everything else list(self._subs)
 
     def declare(self) -> None:
         """Tell the clock who we are; call after every endpoint exists."""
@@ -156,7 +100,7 @@ class LockstepHost(CrashGuard, Node):
             self.poll()
         elif msg.kind == StepKind.STOP and not self.finished and self._stopping is None:
             self._stopping = msg
-            self._gate.expect(dict(zip(msg.topics, msg.counts, strict=True)), self._buffered_subs)
+            self._gate.expect(dict(zip(msg.topics, msg.counts, strict=True)), self._subs)
             self._try_stop()
 
     def _try_stop(self) -> None:
@@ -184,16 +128,7 @@ class LockstepHost(CrashGuard, Node):
             self.core.on_poll()
         if self._matched_sent:
             return
-        msg = self._match
-        subs = dict(zip(msg.topics, msg.counts, strict=True))
-        pubs = dict(zip(msg.topics, msg.publishers, strict=True))
-        for topic, pub in self._counted.items():
-            if pub.matched() < subs.get(topic, 0):
-                return
-        for topic, sub in self._buffered_subs.items():
-            if sub.get_publisher_count() < pubs.get(topic, 0):
-                return
-        if self._step_sub.get_publisher_count() < 1:
+        if not self._endpoints_matched(self._match) or self._step_sub.get_publisher_count() < 1:
             return
         self._ack.publish(self._new_ack(AckKind.MATCHED))
         self._matched_sent = True
@@ -202,7 +137,7 @@ class LockstepHost(CrashGuard, Node):
         if msg.kind != StepKind.STEP or self.finished:
             return
         self._pending = msg
-        self._gate.expect(dict(zip(msg.topics, msg.counts, strict=True)), self._buffered_subs)
+        self._gate.expect(dict(zip(msg.topics, msg.counts, strict=True)), self._subs)
         self._try_run()
 
     def _try_run(self) -> None:
@@ -226,15 +161,6 @@ class LockstepHost(CrashGuard, Node):
         ack.header.stamp = msg.header.stamp
         self._ack.publish(ack)
 
-    def _take_inbox(self) -> Inbox:
-        items: dict[str, list[Any]] = {}
-        for topic, buffered in self._buffers.items():
-            if buffered:
-                key = self._sort_keys.get(topic)
-                items[topic] = sorted(buffered, key=key) if key is not None else list(buffered)
-        self._buffers = {}
-        return Inbox(list(self._buffered_subs), items)
-
     def stamp(self) -> TimeMsg:
         """The current step's sim time, for message headers."""
         return to_time_msg(self._last_stamp or 0.0)
@@ -243,13 +169,8 @@ class LockstepHost(CrashGuard, Node):
         """Publishers whose last messages must reach their peers before the process ends."""
         return [self._ack]
 
-    def destroy_node(self) -> None:
-        if self.core is not None:
-            self.core.on_destroy()
-        super().destroy_node()
-
     def summary(self) -> dict[str, Any]:
         mine = {"node": self.get_name(), "steps": self.steps_run, "stopped_cleanly": self.stopped_cleanly,
-                "published": {t: p.count for t, p in self._counted.items()},
+                "published": self._published(),
                 "received": dict(self._gate.received), "timeline": self.timeline}
         return {**mine, **(self.core.summary() if self.core is not None else {})}

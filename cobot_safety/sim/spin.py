@@ -116,9 +116,9 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
     node = None
     try:
         node = make_node(args)
-        if hasattr(node, "declare"):
-            node.declare()
         spin([node], stop)
+        if hasattr(node, "close"):
+            node.close()  # a live host without a lead: its core finishes now
         flush(getattr(node, "flush_publishers", lambda: [])())
     finally:
         if node is not None and args.summary is not None:
