@@ -1,7 +1,8 @@
 """Run the digital twin of the welding cell with the safety controller in the loop: `python -m cobot_safety.run_graph`.
 
 Every node runs in its own process (or all in one with --compose) on a ROS
-domain of the run's own, in lockstep sim time, or, with --live, in real time
+domain of the run's own, or all in one process in memory, without DDS
+(--engine direct), in lockstep sim time, or, with --live, in real time
 on the ROS clock, each twin on its own rate and the safety controller
 event-driven, as on a real cell.  The run ends when the
 production cycle completes or the sim-time limit passes; the snooper's bag
@@ -15,6 +16,7 @@ messages were lost; 2 bad input; 3 the nodes did not find each other.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import json
 import shlex
@@ -44,12 +46,13 @@ from cobot_safety.record import bags
 from cobot_safety.run.faults import FaultKind, parse_fault
 from cobot_safety.run.graph import GraphOptions, Node, build
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
-from cobot_safety.run.plan import RunPlan
+from cobot_safety.run.plan import Engine, RunPlan
 from cobot_safety.run.summary import RunSummary, summarise
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scenario import load_scenario, scenario_path
 
 EXIT_USAGE = 2
+DISCOVERY_TIMEOUT_S = 30.0
 
 
 def parser() -> argparse.ArgumentParser:
@@ -66,7 +69,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(ALLOW_FLAG, action="store_true",
                    help="run a policy table whose recorded model hashes differ from the loaded model's "
                         "(for experiments; a warning, and the mismatch is written into the bag's metadata)")
-    p.add_argument("--compose", action="store_true", help="all nodes in this one process (fast campaigns)")
+    p.add_argument("--engine", choices=[e.value for e in Engine], default=None,
+                   help="processes: one process per node, over DDS (default); compose: every node in this one "
+                        "process, over DDS; direct: every node in this one process, in memory (no DDS; fastest)")
+    p.add_argument("--compose", action="store_true", help="short for --engine compose")
     p.add_argument("--bag", type=Path, default=None, help="the bag to write (default runs/<scenario>-seed<N>-<time>)")
     p.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
     p.add_argument("--snapshots", type=Path, default=None, help="a PNG of the cell at every change of risk phase")
@@ -78,7 +84,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--sim-limit", type=float, default=None, help="end the run after this much sim time")
     p.add_argument("--fault", action="append", default=[], metavar="kill:NODE@T|silence:NODE@T",
                    help="inject a fault at sim time T (for tests)")
-    p.add_argument("--discovery-timeout", type=float, default=30.0)
+    p.add_argument("--discovery-timeout", type=float, default=None,
+                   help="seconds the nodes have to find each other over DDS (default 30)")
     p.add_argument("--verify", action="store_true",
                    help="check the bag against the runtime properties and add the verdicts to the summary")
     p.add_argument("--props", type=Path, default=None,
@@ -125,8 +132,9 @@ def _options(args: argparse.Namespace) -> RunPlan:
         from cobot_safety.verify.run import verify_plan
 
         checker = verify_plan(args.props, recorded)
-    return RunPlan(graph, recorded, scenario.name, faults, checker, compose=bool(args.compose),
-                   remaps=tuple(args.remap), discovery_timeout_s=args.discovery_timeout,
+    return RunPlan(graph, recorded, scenario.name, faults, checker, engine=engine(args),
+                   remaps=tuple(args.remap),
+                   discovery_timeout_s=DISCOVERY_TIMEOUT_S if args.discovery_timeout is None else args.discovery_timeout,
                    stamp_skew_limit=folder.nodes.recording.stamp_skew_limit)
 
 
@@ -172,16 +180,17 @@ def main(argv: list[str] | None = None) -> int:
         try:
             plan = _options(args)
             nodes = build(plan.graph, summaries)
-            lease = lease_domain_id(args.domain_id)
+            lease = lease_domain_id(args.domain_id) if plan.engine.over_dds else None
         except (ModelError, ValueError, ConfigNotFound, DomainUnavailableError, OSError) as exc:
             print(f"run_graph: error: {exc}", file=sys.stderr)
             return EXIT_USAGE
-        with lease:
-            print(f"[launch] {lease.describe()}", file=sys.stderr, flush=True)
-            if note := environment_note(args.domain_id):
-                print(f"[launch] note: {note}", file=sys.stderr, flush=True)
+        with lease if lease is not None else contextlib.nullcontext():
+            if lease is not None:
+                print(f"[launch] {lease.describe()}", file=sys.stderr, flush=True)
+                if note := environment_note(args.domain_id):
+                    print(f"[launch] note: {note}", file=sys.stderr, flush=True)
             wall = time.monotonic()
-            outcome = _run(nodes, lease.domain_id, plan)
+            outcome = _run(nodes, lease.domain_id if lease is not None else None, plan)
             wall = time.monotonic() - wall
         if args.keep_summaries is not None:
             args.keep_summaries.mkdir(parents=True, exist_ok=True)
@@ -202,21 +211,58 @@ def _refused(args: argparse.Namespace) -> str | None:
         return "--fault: expected no planned faults with --live (a live run's faults come from outside: kill, SIGSTOP)"
     if args.rate is not None and args.rate < 0:
         return f"--rate: expected >= 0, found {args.rate}"
+    if args.compose and args.engine not in (None, Engine.COMPOSE):
+        return f"--compose: short for --engine compose; expected no --engine {args.engine} with it"
+    if engine(args) is Engine.DIRECT:
+        return _refused_direct(args)
     return None
 
 
-def _run(nodes: list[Node], domain_id: int, plan: RunPlan) -> RunOutcome:
-    """The nodes run by the host the plan asks for: all in this process, or one process each."""
-    if plan.compose:
-        from cobot_safety.run.compose import run_composed
-        from cobot_safety.sim.spin import StopFlag
+def _refused_direct(args: argparse.Namespace) -> str | None:
+    """What means nothing in memory: a direct run has no DDS, so nothing outside can take part."""
+    pointless = [("--live", args.live, "a live run is a deployment's shape; run it over DDS"),
+                 ("--domain-id", args.domain_id is not None, "a direct run uses no ROS domain"),
+                 ("--member", args.member, "a node outside this process cannot join a run in memory"),
+                 ("--discovery-timeout", args.discovery_timeout is not None, "nothing is discovered in memory")]
+    for flag, given, why in pointless:
+        if given:
+            return f"{flag}: expected no {flag} with --engine direct ({why})"
+    from cobot_safety.sim.direct_bus import RemapError, parse_remaps
 
-        stop = StopFlag()
-        stop.install()
-        return run_composed(nodes, domain_id, plan, stop)
-    from cobot_safety.run.processes import run_separate
+    try:
+        parse_remaps(tuple(args.remap))
+    except RemapError as exc:
+        return f"{exc} (with --engine direct)"
+    return None
 
-    return run_separate(nodes, domain_id, plan)
+
+def engine(args: argparse.Namespace) -> Engine:
+    """--engine, or --compose (its short form); separate processes by default."""
+    if args.engine is not None:
+        return Engine(args.engine)
+    return Engine.COMPOSE if args.compose else Engine.PROCESSES
+
+
+def _run(nodes: list[Node], domain_id: int | None, plan: RunPlan) -> RunOutcome:
+    """The nodes run by the engine the plan asks for: one process each, or all in this process
+    over DDS (composed) or in memory (direct, without a domain)."""
+    if plan.engine is Engine.PROCESSES:
+        from cobot_safety.run.processes import run_separate
+
+        assert domain_id is not None
+        return run_separate(nodes, domain_id, plan)
+    from cobot_safety.sim.spin import StopFlag
+
+    stop = StopFlag()
+    stop.install()
+    if plan.engine is Engine.DIRECT:
+        from cobot_safety.run.direct import run_direct
+
+        return run_direct(nodes, plan, stop)
+    from cobot_safety.run.compose import run_composed
+
+    assert domain_id is not None
+    return run_composed(nodes, domain_id, plan, stop)
 
 
 def _print(summary: RunSummary, report: list[str], as_json: bool) -> None:

@@ -11,6 +11,7 @@ ends the run.
 
 from __future__ import annotations
 
+import argparse
 import importlib
 import os
 from pathlib import Path
@@ -26,14 +27,20 @@ from cobot_safety.sim.hosting import add_host_options, make_hosted
 from cobot_safety.sim.spin import SLICE_S, StopFlag, flush, write_summary
 
 
-def _make(node: Node) -> tuple[Any, Any]:
+def node_args(node: Node) -> tuple[Any, argparse.Namespace]:
+    """The node's module and its command line parsed, as its own process would parse it."""
     module = importlib.import_module(node.module)
     parser = module.build_parser()
     parser.add_argument("--summary", default=None)
     if node.name == CLOCK:
-        args = parser.parse_args(list(node.args))
+        return module, parser.parse_args(list(node.args))
+    return module, add_host_options(parser).parse_args(list(node.args))
+
+
+def _make(node: Node) -> tuple[Any, Any]:
+    module, args = node_args(node)
+    if node.name == CLOCK:
         return module.NODE(args, name=node.name), args
-    args = add_host_options(parser).parse_args(list(node.args))
     return make_hosted(module.NODE, args, node.name), args
 
 
@@ -72,14 +79,14 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
                 n.get_logger().error(crash_report(name, n.crash))
                 del alive[name]
                 executor.remove_node(n)
-                _finish(n, args)
+                finish_node(n, args)
                 died[name] = describe_crash(n.crash)
             while kills and clock.core.sim_time_s >= kills[0].at and clock.core.state is ClockState.RUN:
                 fault = kills.pop(0)
                 if fault.node in alive:
                     n, args = alive.pop(fault.node)
                     executor.remove_node(n)
-                    _finish(n, args)
+                    finish_node(n, args)
                     killed[fault.node] = round(clock.core.sim_time_s, 3)
         flush([n._ack for n, _ in alive.values() if hasattr(n, "_ack")])
         if clock.finished is None:
@@ -90,14 +97,15 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
             ok, reason = False, reason + "; died: " + ", ".join(f"{k} ({v})" for k, v in died.items())
         for n, args in alive.values():
             executor.remove_node(n)
-            _finish(n, args)
+            finish_node(n, args)
         executor.shutdown() if hasattr(executor, "shutdown") else None
     finally:
         rclpy.try_shutdown()
     return RunOutcome(ok, reason, 0 if ok else EXIT_FAILED, 1, killed, died)
 
 
-def _finish(node: Any, args: Any) -> None:
+def finish_node(node: Any, args: Any) -> None:
+    """The node's summary (if its command line asks for one), then the node is destroyed."""
     if getattr(args, "summary", None):
         write_summary(Path(args.summary), node.summary())
     node.destroy_node()

@@ -9,6 +9,7 @@ twin's scenario type stays on the twin's side of the dependency line.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import TYPE_CHECKING
 
 from cobot_safety.interface.topics import InterfaceMap
@@ -19,6 +20,22 @@ if TYPE_CHECKING:
     from cobot_safety.verify.run import VerifyPlan
 
 
+class Engine(StrEnum):
+    """Which host runs the nodes; the value is how --engine spells it."""
+
+    PROCESSES = "processes"  # one process per node, over DDS: the real deployment's shape
+    COMPOSE = "compose"  # every node in this one process, on one executor, over DDS
+    DIRECT = "direct"  # every node in this one process, in memory: no DDS, no executor (volume)
+
+    @property
+    def one_process(self) -> bool:
+        return self is not Engine.PROCESSES
+
+    @property
+    def over_dds(self) -> bool:
+        return self is not Engine.DIRECT
+
+
 @dataclass(frozen=True)
 class RunPlan:
     graph: GraphOptions  # the nodes and their arguments
@@ -26,7 +43,7 @@ class RunPlan:
     scenario: str  # the scenario's name, as the summary shows it
     faults: tuple[Fault, ...] = ()
     checker: VerifyPlan | None = None  # --verify: the properties to check the bag against
-    compose: bool = False  # every node in this one process
+    engine: Engine = Engine.PROCESSES
     remaps: tuple[str, ...] = ()  # FROM:=TO, for every node
     discovery_timeout_s: float = 30.0
     stamp_skew_limit: float = field(kw_only=True)  # config/nodes.yaml recording: the summary's skewed stamps [s]

@@ -187,7 +187,7 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
     run_wall = float(clock.get("run_wall_seconds", 0.0))
     common: dict[str, Any] = dict(
         bag=str(bag), seed=opts.seed, scenario=plan.scenario, controller=opts.controller or "default",
-        nodes=[n.name for n in nodes], processes=outcome.processes, composed=plan.compose,
+        nodes=[n.name for n in nodes], processes=outcome.processes, composed=plan.engine.one_process,
         ok=bool(outcome.ok and clock.get("ok")), reason=clock.get("reason", outcome.reason), sim_seconds=sim,
         wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
         real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),

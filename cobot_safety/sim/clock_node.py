@@ -35,6 +35,7 @@ from cobot_safety.sim.clock_core import (
     SendStep,
     SendStop,
 )
+from cobot_safety.sim.clock_summary import clock_summary, with_clock
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CLOCK_TOPIC,
@@ -139,7 +140,7 @@ class ClockNode(Node):
             if action.first_phase:
                 self._clock.publish(Clock(clock=stamp))
                 self.clocks_published += 1
-            totals = self._with_clock(action.totals)
+            totals = with_clock(action.totals, self.clocks_published)
             msg = SimStep(kind=int(StepKind.STEP), step=action.step, phase=int(action.phase))
             msg.header.stamp = stamp
             msg.topics = list(totals)
@@ -157,17 +158,13 @@ class ClockNode(Node):
             self.run_wall_ended = now
             msg = SimStep(kind=int(StepKind.STOP), step=self.core.step)
             msg.header.stamp = to_time_msg(self.core.sim_time_s)
-            totals = self._with_clock(action.totals)
+            totals = with_clock(action.totals, self.clocks_published)
             msg.topics = list(totals)
             msg.counts = list(totals.values())
             self._control.publish(msg)
             self.get_logger().info(f"stopping at {self.core.sim_time_s:.2f} s sim: {self.core.stop_reason}")
         elif isinstance(action, Finished):
             self.finished = action
-
-    def _with_clock(self, totals: dict[str, int]) -> dict[str, int]:
-        """The members' counts and the clock's own: the recorder waits for /clock too."""
-        return {**totals, CLOCK_TOPIC: self.clocks_published}
 
     def _check_members(self, now: float) -> None:
         waited = now - self._waiting_since
@@ -199,17 +196,8 @@ class ClockNode(Node):
         self._logged = len(self.core.log)
 
     def summary(self) -> dict[str, Any]:
-        c = self.core
-        run_wall = (self.run_wall_ended or time.monotonic()) - (self.run_wall_started or time.monotonic())
-        return {
-            "node": self.get_name(), "ok": bool(self.finished and self.finished.ok),
-            "reason": self.finished.reason if self.finished else "not finished",
-            "steps": c.step + 1 if c.plan else 0, "sim_seconds": c.sim_time_s, "step_s": c.settings.step_s,
-            "run_wall_seconds": run_wall, "published": self._with_clock(c.counts.totals()), "dropped": dict(c.dropped),
-            "dropped_at": dict(c.dropped_at),
-            "members": sorted(c.declarations), "phases": [p.name for p in c.plan.phases] if c.plan else [],
-            "phase_wall_mean_ms": {k: 1e3 * sum(v) / len(v) for k, v in self.phase_walls.items() if v},
-        }
+        return clock_summary(self.get_name(), self.core, self.finished, self.clocks_published, self.run_wall_started,
+                             self.run_wall_ended, self.phase_walls)
 
 
 NODE = ClockNode

@@ -57,6 +57,18 @@ class Inbox:
         self._order = order
         self._items = items
 
+    @classmethod
+    def canonical(cls, order: list[str], buffered: dict[str, list[Any]],
+                  sort_keys: dict[str, Callable[[Any], Any] | None]) -> Inbox:
+        """What a host buffered, each topic in the order of its sort key (then arrival), the
+        topics in the order of the subscriptions: every host hands a core the same inbox."""
+        items: dict[str, list[Any]] = {}
+        for topic, messages in buffered.items():
+            if messages:
+                key = sort_keys.get(topic)
+                items[topic] = sorted(messages, key=key) if key is not None else list(messages)
+        return cls(order, items)
+
     def all(self, topic: str) -> list[Any]:
         return self._items.get(topic, [])
 

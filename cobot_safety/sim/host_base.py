@@ -85,14 +85,9 @@ class HostNode(CrashGuard, Node):
         raise NotImplementedError
 
     def _take_inbox(self) -> Inbox:
-        """What was buffered, each topic in the order of its sort key (then arrival); emptied."""
-        items: dict[str, list[Any]] = {}
-        for topic, buffered in self._buffers.items():
-            if buffered:
-                key = self._sort_keys.get(topic)
-                items[topic] = sorted(buffered, key=key) if key is not None else list(buffered)
-        self._buffers = {}
-        return Inbox(list(self._subs), items)
+        """What was buffered, in canonical order (Inbox.canonical); emptied."""
+        buffered, self._buffers = self._buffers, {}
+        return Inbox.canonical(list(self._subs), buffered, self._sort_keys)
 
     def _endpoints_matched(self, match: SimStep) -> bool:
         """Every publisher sees the member subscriptions the match lists, every subscription the publishers."""
