@@ -1,8 +1,8 @@
 """Randomised use-case test campaigns in the twin: `python -m cobot_safety.campaign`.
 
     python -m cobot_safety.campaign --use-case U|MU|FILE --tests N --seed S --out DIR
-        [--controller FILE|none|always-stop] [--jobs N] [--compose] [--snapshots] [--json] [--rerun K]
-    python -m cobot_safety.campaign compare --tests N --seed S --out DIR [--use-case U] [--jobs N] [--compose] [--json]
+        [--controller FILE|none|always-stop] [--jobs N] [--engine processes|compose|direct] [--compose] [--snapshots] [--json] [--rerun K]
+    python -m cobot_safety.campaign compare --tests N --seed S --out DIR [--use-case U] [--jobs N] [--engine E] [--compose] [--json]
 
 Every test is a run_graph run with its own seed, ROS domain and bag, checked
 with the runtime properties.  DIR gets report.html (one file, opens offline)
@@ -25,6 +25,7 @@ from typing import Any, Sequence
 from cobot_safety.campaign.store import CampaignMismatch
 from cobot_safety.config.location import ConfigNotFound
 from cobot_safety.model.source import ModelError
+from cobot_safety.run.plan import Engine
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -36,7 +37,9 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, required=True, help="the campaign's seed: every vector and run seed comes from it")
     p.add_argument("--out", type=Path, required=True, help="the campaign's folder (run again to finish it)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="tests run at once (default: the cores)")
-    p.add_argument("--compose", action="store_true", help="each test's nodes in one process (faster)")
+    p.add_argument("--engine", choices=[e.value for e in Engine], default=None,
+                   help="how each test's nodes run (run_graph --engine): processes (default), compose, direct (fastest)")
+    p.add_argument("--compose", action="store_true", help="short for --engine compose")
     p.add_argument("--json", action="store_true", help="print only the JSON summary")
 
 
@@ -77,11 +80,11 @@ def _progress(total: int, label: str) -> Any:
     return bar, hear
 
 
-def run_campaign(use_case: str, tests: int, seed: int, out: Path, controller: str, jobs: int, compose: bool,
+def run_campaign(use_case: str, tests: int, seed: int, out: Path, controller: str, jobs: int, engine: str,
                  snapshots: bool, rerun: int | None, label: str, command: list[str]) -> dict[str, Any]:
     from cobot_safety.campaign.session import Session
 
-    session = Session.open(use_case, tests, seed, out, controller, compose, snapshots)
+    session = Session.open(use_case, tests, seed, out, controller, engine, snapshots)
     if rerun is not None:
         session.forget(rerun)
     print(f"[campaign] {label}: {len(session.done)} of {len(session.plan.vectors)} tests done already, "
@@ -119,20 +122,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         if getattr(args, name) < 1:
             print(f"campaign: error: --{name}: expected at least 1, found {getattr(args, name)}", file=sys.stderr)
             return EXIT_BAD_INPUT
+    if args.compose and args.engine not in (None, Engine.COMPOSE):
+        print(f"campaign: error: --compose: short for --engine compose; expected no --engine {args.engine} with it",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    engine = str(args.engine or (Engine.COMPOSE if args.compose else Engine.PROCESSES).value)
+    chosen = ["--engine", engine] if engine != Engine.PROCESSES else []
     base = ["python", "-m", "cobot_safety.campaign", "--use-case", args.use_case, "--tests", str(args.tests),
             "--seed", str(args.seed), "--out"]
     try:
         if comparing:
             from cobot_safety.campaign.compare import compare
 
-            summary = compare(args.use_case, args.tests, args.seed, args.out, args.jobs, args.compose,
-                              lambda c, out: [*base, str(out), "--controller", c, *(["--compose"] if args.compose else [])],
+            summary = compare(args.use_case, args.tests, args.seed, args.out, args.jobs, engine,
+                              lambda c, out: [*base, str(out), "--controller", c, *chosen],
                               run_campaign)
             _print(summary, args.json, [f"compare: report {summary['report']}"])
             return 0 if summary["ok"] else EXIT_FAILED
         command = [*base, str(args.out), *(["--controller", args.controller] if args.controller != "default" else []),
-                   *(["--compose"] if args.compose else []), *(["--snapshots"] if args.snapshots else [])]
-        summary = run_campaign(args.use_case, args.tests, args.seed, args.out, args.controller, args.jobs, args.compose,
+                   *chosen, *(["--snapshots"] if args.snapshots else [])]
+        summary = run_campaign(args.use_case, args.tests, args.seed, args.out, args.controller, args.jobs, engine,
                                args.snapshots, args.rerun, args.use_case, command)
     except (ModelError, ConfigNotFound, CampaignMismatch, ValueError) as exc:
         print(f"campaign: error: {exc}", file=sys.stderr)

@@ -54,12 +54,12 @@ def model_figures() -> dict[str, dict[str, float] | None]:
             "always-stop": None, "none": {"productivity": none.productivity, "risk": none.risk}}
 
 
-def compare(use_case: str, tests: int, seed: int, out: Path, jobs: int, compose: bool,
+def compare(use_case: str, tests: int, seed: int, out: Path, jobs: int, engine: str,
             command: Callable[[str, Path], list[str]], run_campaign: Callable[..., dict[str, Any]]) -> dict[str, Any]:
     runs: dict[str, dict[str, Any]] = {}
     for controller in ORDER:
         folder = out / controller
-        summary = run_campaign(use_case, tests, seed, folder, controller, jobs, compose, False, None,
+        summary = run_campaign(use_case, tests, seed, folder, controller, jobs, engine, False, None,
                                f"{use_case}/{controller}", command(controller, folder))
         results = [json.loads(p.read_text()) for p in sorted((folder / "tests").glob("*/result.json"))]
         runs[controller] = {"summary": summary, "twin": twin_figures(results)}

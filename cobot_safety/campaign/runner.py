@@ -46,8 +46,7 @@ def run_command(plan: Plan, vector: TestVector, folder: Path) -> list[str]:
             "--waits", ",".join(f"{w:g}" for w in vector.waits), "--seed", str(vector.seed), "--bag", str(folder / "bag")]
     if plan.controller != "default":
         args += ["--controller", plan.controller]
-    if plan.compose:
-        args.append("--compose")
+    args += ["--engine", plan.engine]
     if plan.snapshots:
         args += ["--snapshots", str(folder / "snapshots")]
     return [sys.executable, *args]

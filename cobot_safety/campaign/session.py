@@ -46,7 +46,7 @@ class Session:
     combos: list[Combo]
 
     @classmethod
-    def open(cls, use_case: str, tests: int, seed: int, out: Path, controller: str, compose: bool,
+    def open(cls, use_case: str, tests: int, seed: int, out: Path, controller: str, engine: str,
              snapshots: bool) -> Session:
         folder = ConfigFolder.installed()
         cell = load_cell(folder.risk_model)
@@ -54,7 +54,7 @@ class Session:
         run_controller, table, table_hash = resolve_controller(controller)
         vectors = tuple(draw(campaign, tests, seed))
         plan = Plan(campaign.name, campaign.file, sha256(campaign.file), tuple(str(f) for f in campaign.scenarios), campaign.wait_names,
-                    seed, run_controller, table_hash, sha256(folder.runtime_properties), compose, snapshots,
+                    seed, run_controller, table_hash, sha256(folder.runtime_properties), engine, snapshots,
                     vectors)
         todo, done = prepare(out, plan)
         return cls(out, cell, campaign, plan, table, todo, done, all_combos(campaign, cell))
@@ -83,7 +83,7 @@ class Session:
         table_name = self.table.name if self.plan.controller not in BASELINES else f"{self.table.name} (the shipped controller)"
         parameters = {"use case": f"{self.campaign.name} ({Path(self.campaign.file).name})",
                       "scenario": _variants(self.campaign, results), "controller": self.plan.controller,
-                      "campaign seed": str(self.plan.seed), "composed": str(self.plan.compose),
+                      "campaign seed": str(self.plan.seed), "engine": self.plan.engine,
                       "test vector": f"{', '.join(self.campaign.wait_names)}: uniform with sum {self.campaign.total:g} s",
                       "wall time of this run": f"{wall:.0f} s"}
         write_report(report, f"Campaign {self.campaign.name}: {len(results)} tests", parameters, results, coverage,

@@ -27,7 +27,7 @@ from cobot_safety.files import write_atomic
 FORMAT = "cobot-campaign-run"
 RESULT = "result.json"
 # parameters a restart must share with the campaign it continues
-SAME = ("use_case", "campaign_sha256", "seed", "controller", "controller_sha256", "properties_sha256", "compose",
+SAME = ("use_case", "campaign_sha256", "seed", "controller", "controller_sha256", "properties_sha256", "engine",
         "snapshots")
 
 
@@ -46,7 +46,7 @@ class Plan:
     controller: str  # a policy table's path, "none" or "always-stop"
     controller_sha256: str | None
     properties_sha256: str  # the runtime properties the tests are checked against
-    compose: bool
+    engine: str  # run_graph --engine: processes, compose or direct
     snapshots: bool
     vectors: tuple[TestVector, ...]
 

@@ -13,7 +13,7 @@ from cobot_safety.campaign.vectors import draw
 
 def plan(campaign, tests: int = 3, **changes) -> Plan:
     base = Plan("U", campaign.file, "c0ffee", tuple(map(str, campaign.scenarios)), campaign.wait_names, 5, "default", "beef", "f00d",
-                True, False, tuple(draw(campaign, tests, 5)))
+                "compose", False, tuple(draw(campaign, tests, 5)))
     return replace(base, **changes)
 
 
@@ -45,7 +45,7 @@ def test_more_tests_extend_the_same_campaign(tmp_path, campaign_u) -> None:
     assert [v.index for v in todo] == [2, 3, 4, 5] and len(done) == 1
 
 
-@pytest.mark.parametrize(("field", "value"), [("seed", 6), ("controller", "none"), ("compose", False),
+@pytest.mark.parametrize(("field", "value"), [("seed", 6), ("controller", "none"), ("engine", "processes"),
                                               ("properties_sha256", "other")])
 def test_another_campaign_in_the_same_folder_is_refused(tmp_path, campaign_u, field, value) -> None:
     prepare(tmp_path, plan(campaign_u))
