@@ -9,12 +9,7 @@ suite stays short); test/benchmarks/bench_engines.py runs the whole matrix
 from __future__ import annotations
 
 import pytest
-from twin_run import canonical_stream, run_graph
-
-# what a run showed, which must not depend on the engine (wall times do)
-SIM_FIGURES = ("ok", "reason", "sim_seconds", "cycle_completed", "cycle_time", "factors", "accidents", "safety_modes",
-               "hard_stops", "phase_changes", "recorded", "lost", "dropped", "killed", "stamp_skew", "processes",
-               "composed", "seed", "scenario", "controller", "nodes")
+from twin_run import SIM_FIGURES, canonical_stream, run_graph
 
 
 def both(tmp_path, env, domain: int, *args: str) -> tuple[dict, dict]:
@@ -38,7 +33,8 @@ def test_the_direct_run_of_u_records_the_composed_stream_and_summary(default_pai
     assert {k: direct[k] for k in SIM_FIGURES} == {k: composed[k] for k in SIM_FIGURES}
     assert direct["verification"]["properties"] == composed["verification"]["properties"]
     assert direct["verification"]["verdict"] == "PASS" and direct["lost"] == {}
-    assert direct["cycle_time"] is not None and direct["processes"] == 1
+    assert direct["cycle_time"] is not None and direct["processes"] == composed["processes"] == 1
+    assert direct["composed"] and composed["composed"]  # one process each
 
 
 @pytest.mark.parametrize("args", [("--controller", "none", "--sim-limit", "15"),

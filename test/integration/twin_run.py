@@ -9,6 +9,11 @@ from pathlib import Path
 from typing import Any
 
 HANG_GUARD_S = 300.0
+# what a run's summary showed that must not depend on the host that ran it (wall times do; and
+# "processes" and "composed" differ between one process and one per node)
+SIM_FIGURES = ("ok", "reason", "sim_seconds", "cycle_completed", "cycle_time", "factors", "accidents", "safety_modes",
+               "hard_stops", "phase_changes", "recorded", "lost", "dropped", "killed", "stamp_skew", "seed", "scenario",
+               "controller", "nodes")
 
 
 def run_graph(*args: str, env: dict[str, str], timeout: float = HANG_GUARD_S) -> tuple[subprocess.CompletedProcess[str], dict[str, Any] | None]:
