@@ -1,1 +1,1 @@
-"""Hosting a run of the twin: the node graph, the two hosts (separate processes, composed), faults, the summary."""
+"""Hosting a run of the twin: the node graph, the three engines (separate processes, composed, direct in memory), faults, the summary."""
