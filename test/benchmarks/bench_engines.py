@@ -1,7 +1,7 @@
 """Acceptance of the direct engine: its bags equal the DDS hosts', case by case, and how much faster it is.
 
     .venv/bin/python test/benchmarks/bench_engines.py [--seeds 1-10] [--cases U,MU,none,always-stop,kill-controller,kill-scanner]
-        [--separate-seeds 1,2]
+        [--separate-seeds 1,2] [--keep DIR]
 
 For every case and seed it runs ``run_graph --engine direct`` and
 ``--engine compose`` (alternating which goes first), and for the seeds of
@@ -85,6 +85,7 @@ def main() -> int:
     parser.add_argument("--seeds", default="1-10")
     parser.add_argument("--cases", default=",".join(CASES))
     parser.add_argument("--separate-seeds", default="1", help="seeds also run in separate processes ('' for none)")
+    parser.add_argument("--keep", type=Path, default=None, metavar="DIR", help="keep the bags of a case that differs here")
     args = parser.parse_args()
     unknown = [c for c in args.cases.split(",") if c not in CASES]
     if unknown:
@@ -116,6 +117,8 @@ def main() -> int:
                     diff += [f"processes: {d}" for d in diff_p]
                 print(line + (f"   differs: {', '.join(diff)}" if diff else ""), flush=True)
                 failures += bool(diff)
+                if diff and args.keep is not None:
+                    shutil.copytree(folder, args.keep / folder.name, dirs_exist_ok=True)
                 shutil.rmtree(folder, ignore_errors=True)
     print(f"{len(ratios)} cases, {failures} differ; compose / direct: wall time median {statistics.median(ratios):.2f}x "
           f"({min(ratios):.2f} to {max(ratios):.2f}), CPU time median {statistics.median(cpu_ratios):.2f}x "
