@@ -4,11 +4,15 @@ The reference files live outside the project (``../shared/reference/hrc2``);
 tests that need them skip when they are absent.  The helpers here only
 *modify the reference text in memory*: they fix constants, turn EvoChecker's
 ``evolve`` declarations into constants, and add the labels the project's
-property suite reads (defined over the reference's own formulas).
+property suite reads (defined over the reference's own formulas).  The
+comparison (:func:`differences`) is shared by the test, which checks a sample
+of configurations, and test/benchmarks/bench_reference_oracle.py, which
+checks every configuration under every set of constants.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 from typing import Mapping
@@ -96,3 +100,56 @@ def decision_constants(config_json: dict[str, str] | None, cell) -> dict[str, in
     if config_json is None:
         return {"dpSC": 0, **{s.decision: 0 for s in slots(cell)}}
     return {"dpSC": 1, **{s.decision: s.options.index(config_json[s.key]) for s in slots(cell)}}
+
+
+REWARDS = ("productivity", "risk_HC", "risk_HRW", "risk_HS", "nuisance", "disruption", "effort")
+PROBABILITIES = ("p_finish",)
+DEFAULTS = {"T": 50, "alarmIntensity1": 0.5, "alarmIntensity2": 0.5}
+VARIANTS = {
+    "short-horizon": {"T": 20, "alarmIntensity1": 0.5, "alarmIntensity2": 0.5},
+    "alarms": {"T": 50, "alarmIntensity1": 0.2, "alarmIntensity2": 0.85},
+    "sensor-faults": {
+        "T": 40, "alarmIntensity1": 0.5, "alarmIntensity2": 0.5,
+        "pf_lgtBar": 0.05, "pf_rngDetEnterCell": 0.05, "pf_rngDetApproachWeldspot": 0.05,
+    },
+    "human-error": {
+        "T": 60, "alarmIntensity1": 0.7, "alarmIntensity2": 0.3,
+        "pf_opEnterCell": 0.3, "prOpIdle_ExitPlant": 0.2, "pf_opGrabRightWorkpiece": 0.3, "pf_opApproachWeldSpot": 0.1,
+    },
+}
+
+
+def assert_same(ours: dict, theirs: dict, where: str) -> None:
+    """Rewards within 1e-6 relative, probabilities within 1e-4, counts exactly."""
+    for key in REWARDS:
+        a, b = ours[key], theirs[key]
+        assert math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9), f"{where}: {key} {a} != reference {b}"
+    for key in PROBABILITIES:
+        assert abs(ours[key] - theirs[key]) <= 1e-4, f"{where}: {key} {ours[key]} != reference {theirs[key]}"
+    assert abs(ours["p_early_deadlock"] - theirs["early_deadlock"]) <= 1e-4, f"{where}: early deadlock"
+    for key in ("hazard_states", "states", "transitions"):
+        assert ours[key] == theirs[key], f"{where}: {key} {ours[key]} != reference {theirs[key]}"
+    if theirs["mishap_freedom"] is None:
+        assert ours["mishap_freedom"] == {"min": None, "mean": None, "max": None}, where
+    else:
+        for agg in ("min", "mean", "max"):
+            a, b = ours["mishap_freedom"][agg], theirs["mishap_freedom"][agg]
+            assert abs(a - b) <= 1e-4, f"{where}: mishap freedom {agg} {a} != reference {b}"
+
+
+def differences(cell, setting: str, constants: Mapping[str, float | int], configs) -> tuple[int, list[str]]:
+    """How many configurations ``evaluate`` gave figures for, and every one whose figures differ
+    from the reference's (all of them, not only the first, so a sweep names the whole damage)."""
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
+
+    ours = Evaluator(cell, setting, constants).evaluate(configs)
+    reference = ReferenceModel(cell, setting, constants)
+    found = []
+    for figures in ours:
+        data = figures.to_json()
+        theirs = reference.figures(decision_constants(data["controller"], cell))
+        try:
+            assert_same(data, theirs, f"{setting} {dict(constants)} {data['controller']}")
+        except AssertionError as difference:
+            found.append(str(difference))
+    return len(ours), found
