@@ -26,6 +26,17 @@ def default_run(tmp_path_factory, ros_child_env_module, ros_domain_module):
     return bag, summary, done.stderr
 
 
+@pytest.fixture(scope="module")
+def composed_run(tmp_path_factory, ros_child_env_module, ros_domain_module):
+    """The default run composed, taking snapshots: the recorder only reads what it renders, so the
+    messages must still be those of the separate run (one run serves both tests)."""
+    folder = tmp_path_factory.mktemp("composed")
+    done, summary = run_graph("--compose", "--snapshots", str(folder / "snaps"), "--bag", str(folder / "bag"),
+                              "--domain-id", str(ros_domain_module), env=ros_child_env_module)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return folder, summary
+
+
 def test_use_case_u_handles_every_factor_without_accident(default_run) -> None:
     _bag, s, _ = default_run
     assert s["accidents"] == [] and s["cycle_completed"] is True
@@ -93,13 +104,11 @@ def test_the_bag_names_seed_scenario_and_controller(default_run) -> None:
     assert meta[bags.META_CONTROLLER_SHA256] == hashlib.sha256(controller.read_bytes()).hexdigest()
 
 
-def test_composed_and_separate_runs_record_the_same_messages(default_run, tmp_path, ros_child_env, ros_domain) -> None:
+def test_composed_and_separate_runs_record_the_same_messages(default_run, composed_run) -> None:
     bag, s, _ = default_run
-    composed = tmp_path / "composed"
-    done, c = run_graph("--compose", "--bag", str(composed), "--domain-id", str(ros_domain), env=ros_child_env)
-    assert done.returncode == 0, done.stderr[-3000:]
+    folder, c = composed_run
     assert c["processes"] == 1 and c["phase_changes"] == s["phase_changes"] and c["factors"] == s["factors"]
-    assert canonical_stream(composed) == canonical_stream(bag)
+    assert canonical_stream(folder / "bag") == canonical_stream(bag)
 
 
 def test_without_a_controller_the_operator_is_hurt(tmp_path, ros_child_env, ros_domain) -> None:
@@ -171,15 +180,12 @@ def test_a_topic_can_be_remapped_for_every_node(tmp_path, ros_child_env, ros_dom
     assert next((tmp_path / "bag").glob("*.db3")).stat().st_size > 0
 
 
-def test_snapshots_show_every_change_of_risk_phase(tmp_path, ros_child_env, ros_domain) -> None:
+def test_snapshots_show_every_change_of_risk_phase(composed_run) -> None:
     from PIL import Image
 
-    folder = tmp_path / "snaps"
-    done, s = run_graph("--compose", "--snapshots", str(folder), "--bag", str(tmp_path / "bag"), "--domain-id",
-                        str(ros_domain), env=ros_child_env)
-    assert done.returncode == 0, done.stderr[-3000:]
+    folder, s = composed_run
     steps_with_changes = len({t for t, _f, _p in s["phase_changes"]})
-    pictures = sorted(folder.glob("*.png"))
+    pictures = sorted((folder / "snaps").glob("*.png"))
     assert len(pictures) == steps_with_changes + 1  # and the first step
     assert Image.open(pictures[1]).size == (480, 360)
 
