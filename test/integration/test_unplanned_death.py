@@ -20,6 +20,8 @@ from cobot_safety.encodings import SafetyMode
 # use case U, seed 1): the run is under way and the controller has acted in it.
 UNDER_WAY = "workbench notification:"
 HANG_GUARD_S = 240.0
+# The deaths come at 3-5 s sim; 10 s leaves the others time to go on (and the controller's stop to show).
+SIM_LIMIT_S = 10.0
 
 
 def launcher_pid(line: str, node: str) -> int | None:
@@ -31,8 +33,8 @@ def launcher_pid(line: str, node: str) -> int | None:
 def test_a_node_killed_from_outside_leaves_the_run_and_the_run_fails(tmp_path, ros_child_env, ros_domain) -> None:
     bag, summary = tmp_path / "bag", tmp_path / "summary.json"
     with summary.open("w") as out:
-        run = subprocess.Popen([sys.executable, "-m", "cobot_safety.run_graph", "--json", "--sim-limit", "15", "--bag",
-                                str(bag), "--domain-id", str(ros_domain)], env=ros_child_env, stdout=out,
+        run = subprocess.Popen([sys.executable, "-m", "cobot_safety.run_graph", "--json", "--sim-limit", str(SIM_LIMIT_S),
+                                "--bag", str(bag), "--domain-id", str(ros_domain)], env=ros_child_env, stdout=out,
                                stderr=subprocess.PIPE, text=True)
     stderr: list[str] = []
     killed = threading.Event()
@@ -60,8 +62,8 @@ def test_a_node_killed_from_outside_leaves_the_run_and_the_run_fails(tmp_path, r
     s = json.loads(next(line for line in summary.read_text().splitlines() if line.startswith("{")))
     death = s["died"]["safety_controller"]
     assert list(s["died"]) == ["safety_controller"] and death["how"] == "killed by SIGKILL", s["died"]
-    assert 3.0 < death["at"] < 15.0 and s["killed"] == {} and "safety_controller" in s["dropped"]
-    assert not s["ok"] and s["sim_seconds"] == 15.0 and s["lost"] == {}  # the others went on to the run's end
+    assert 3.0 < death["at"] < SIM_LIMIT_S and s["killed"] == {} and "safety_controller" in s["dropped"]
+    assert not s["ok"] and s["sim_seconds"] == SIM_LIMIT_S and s["lost"] == {}  # the others went on to the run's end
     assert s["accidents"] == []
     assert bag.is_dir() and not list(tmp_path.glob("*.partial"))
     modes = messages(bag, "/safety/mode_status")  # the rosbags Reader opens the bag
@@ -73,15 +75,15 @@ def test_a_node_that_raises_composed_leaves_the_run_and_the_run_fails(tmp_path, 
     """A bug in the light barrier's step (written in the helper) at 5 s sim; every node in one process."""
     bag = tmp_path / "bag"
     done = subprocess.run([sys.executable, "-m", "crashing_node", "light_barrier", "5", "--", "--compose", "--json",
-                           "--sim-limit", "15", "--bag", str(bag), "--domain-id", str(ros_domain)], env=ros_child_env,
+                           "--sim-limit", str(SIM_LIMIT_S), "--bag", str(bag), "--domain-id", str(ros_domain)], env=ros_child_env,
                           capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert done.returncode == 1, done.stderr[-4000:]
     s = json.loads(next(line for line in done.stdout.splitlines() if line.startswith("{")))
     death = s["died"]["light_barrier"]
     assert list(s["died"]) == ["light_barrier"] and death["how"] == "raised RuntimeError: deliberate crash at 5 s"
     assert death["at"] == 5.0 and "light_barrier" in s["dropped"] and s["killed"] == {}
-    assert not s["ok"] and s["sim_seconds"] == 15.0 and s["lost"] == {}
+    assert not s["ok"] and s["sim_seconds"] == SIM_LIMIT_S and s["lost"] == {}
     assert "node 'light_barrier' crashed and leaves the run" in done.stderr and "Traceback" in done.stderr
     barrier = [t for _, t, _ in messages(bag, "/cell/light_barrier")]
     assert barrier and max(barrier) < 5.0 and Path(bag).is_dir() and not list(tmp_path.glob("*.partial"))
-    assert max(t for _, t, _ in messages(bag, "/scan")) >= 14.9  # the others went on
+    assert max(t for _, t, _ in messages(bag, "/scan")) >= SIM_LIMIT_S - 0.1  # the others went on
