@@ -8,7 +8,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from twin_run import run_graph
 from verify.bag_rewrite import rewrite
 
 from cobot_safety.campaign.runner import failure, timeline, trace_of, welder_distances
@@ -20,14 +19,12 @@ LIVE_START_S = 1.8e9  # ROS time of a live recording
 
 
 @pytest.fixture(scope="module")
-def bags(tmp_path_factory, ros_child_env_module) -> tuple[Path, Path]:
+def bags(tmp_path_factory, run_without_controller) -> tuple[Path, Path]:
     """A lockstep run without a safety controller (accidents, failed properties, people's distances)
     and the same bag as a live recording would stamp it."""
-    folder = tmp_path_factory.mktemp("time_base")
-    done, s = run_graph("--compose", "--controller", "none", "--sim-limit", "25", "--bag", str(folder / "lockstep"),
-                        env=ros_child_env_module, timeout=120)
+    done, s, lockstep = run_without_controller
     assert s is not None and s["accidents"], done.stderr[-4000:]
-    return folder / "lockstep", rewrite(folder / "lockstep", folder / "live", LIVE_START_S, LIVE_START_S)
+    return lockstep, rewrite(lockstep, tmp_path_factory.mktemp("time_base") / "live", LIVE_START_S, LIVE_START_S)
 
 
 def test_the_moved_bag_starts_at_ros_time(bags) -> None:

@@ -111,9 +111,8 @@ def test_composed_and_separate_runs_record_the_same_messages(default_run, compos
     assert canonical_stream(folder / "bag") == canonical_stream(bag)
 
 
-def test_without_a_controller_the_operator_is_hurt(tmp_path, ros_child_env, ros_domain) -> None:
-    done, s = run_graph("--compose", "--controller", "none", "--verify", "--bag", str(tmp_path / "bag"), "--domain-id",
-                        str(ros_domain), env=ros_child_env)
+def test_without_a_controller_the_operator_is_hurt(run_without_controller) -> None:
+    done, s, _bag = run_without_controller
     assert done.returncode == 1, done.stderr[-3000:]  # the run went fine, the verification failed
     assert {a["kind"] for a in s["accidents"]} >= {"WS"}
     assert all(v == {"activated": 0, "mitigated": 0, "resumed": 0} for v in s["factors"].values())
