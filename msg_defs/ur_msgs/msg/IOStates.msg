@@ -1,0 +1,5 @@
+Digital[] digital_in_states
+Digital[] digital_out_states
+Digital[] flag_states
+Analog[] analog_in_states
+Analog[] analog_out_states
