@@ -15,6 +15,7 @@ from typing import Protocol
 from cobot_safety.launch.children import ChildProcess, describe_returncode
 from cobot_safety.launch.result import LaunchOptions
 from cobot_safety.launch.signals import Stop
+from cobot_safety.sim.spin import EXIT_TEARDOWN_HUNG
 
 
 class GraphProbe(Protocol):
@@ -43,13 +44,13 @@ class Discovered:
 def first_failure(children: list[ChildProcess], tolerated: set[str] | frozenset[str] = frozenset(),
                   lead: str | None = None) -> tuple[ChildProcess, int] | None:
     """A child that ended although nobody asked it to stop.  With a lead, a clean exit
-    of another child is not a failure (it finished its part); a tolerated child (one a
-    fault injection killed) may end in any way."""
+    of another child is not a failure (it finished its part, and may have hung in its
+    teardown after it); a tolerated child (one a fault injection killed) may end in any way."""
     for child in children:
         code = child.poll()
         if code is None or child.name in tolerated:
             continue
-        if lead is not None and code == 0 and child.name != lead:
+        if lead is not None and code in (0, EXIT_TEARDOWN_HUNG) and child.name != lead:
             continue
         return child, code
     return None

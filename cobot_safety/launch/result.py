@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 
 from cobot_safety.launch.children import describe_returncode
+from cobot_safety.sim.spin import EXIT_TEARDOWN_HUNG
 
 EXIT_OK = 0
 EXIT_NODE_FAILED = 1
@@ -85,6 +86,8 @@ class ChildOutcome:
     def how(self) -> str:
         if self.returncode is None:
             return "still running after SIGKILL"
+        if self.returncode == EXIT_TEARDOWN_HUNG:
+            return "teardown hung after a complete run"
         return describe_returncode(self.returncode)
 
 
@@ -113,6 +116,9 @@ class LaunchResult:
     outcomes: list[ChildOutcome] = field(default_factory=list)
     failed_nodes: list[str] = field(default_factory=list)
     departed: list[Departure] = field(default_factory=list)  # in the order they ended
+    # nodes whose part of the run was complete but whose teardown hung (they ended by
+    # EXIT_TEARDOWN_HUNG, or were killed); reported, not a failure
+    teardown_hangs: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:

@@ -22,6 +22,7 @@ from cobot_safety.launch.result import (
     StopCause,
 )
 from cobot_safety.launch.signals import Stop
+from cobot_safety.sim.spin import EXIT_TEARDOWN_HUNG
 
 DUMP_WAIT_S = 0.5  # for a stack dump to reach the output before SIGKILL
 
@@ -81,16 +82,25 @@ def shutdown(
     ]
 
 
-def judge_shutdown(result: LaunchResult, tolerated: set[str] | frozenset[str] = frozenset()) -> None:
+def judge_shutdown(result: LaunchResult, tolerated: set[str] | frozenset[str] = frozenset(),
+                   work_done: Callable[[str], bool] = lambda _name: False) -> None:
     """A node that needed SIGKILL, or failed while stopping, fails a launch
-    that was otherwise fine."""
+    that was otherwise fine; but not one whose part of the run was complete
+    (``work_done``: its summary says so) and whose teardown hung: it ended by
+    EXIT_TEARDOWN_HUNG, or was killed because it would not exit.  Those are
+    listed in the result's teardown_hangs."""
+    result.teardown_hangs = [
+        o.name for o in result.outcomes
+        if o.returncode == EXIT_TEARDOWN_HUNG or o.stopped_by is StopCause.SIGKILL and work_done(o.name)
+    ]
     if result.exit_code != EXIT_OK:
         return
     bad = [
         o
         for o in result.outcomes
-        if o.name not in tolerated and o.stopped_by is StopCause.SIGKILL
-        or (o.stopped_by is not StopCause.ITSELF and o.returncode not in CLEAN_STOP_CODES)
+        if o.name not in result.teardown_hangs
+        and (o.name not in tolerated and o.stopped_by is StopCause.SIGKILL
+             or (o.stopped_by is not StopCause.ITSELF and o.returncode not in CLEAN_STOP_CODES))
     ]
     if bad:
         result.exit_code = EXIT_NODE_FAILED

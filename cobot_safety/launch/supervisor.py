@@ -1,7 +1,8 @@
 """Run a set of nodes: start, wait for discovery, supervise, shut down.
 
 Exit codes of a launch, so that scripts can tell the causes apart:
-0 all nodes ran and stopped cleanly; 1 a node crashed, exited early or had to
+0 all nodes ran and stopped cleanly (a node whose teardown hung after its
+part of the run was complete counts as stopped, and is listed); 1 a node crashed, exited early or had to
 be killed (or, among the nodes that may leave, died while the others went on);
 3 the nodes did not discover each other in time; 128+N the launcher was
 stopped by signal N (130 for SIGINT, 143 for SIGTERM).
@@ -39,6 +40,7 @@ from cobot_safety.launch.result import (
 from cobot_safety.launch.shutdown import judge_shutdown, shutdown, wait_all
 from cobot_safety.launch.signals import Stop, forward_signals
 from cobot_safety.launch.spec import NodeSpec, check_unique
+from cobot_safety.sim.spin import EXIT_TEARDOWN_HUNG
 
 
 class _Log:
@@ -62,12 +64,15 @@ def run_launch(
     on_discovered: Callable[[float], None] | None = None,
     on_poll: Callable[[list[ChildProcess]], None] | None = None,
     tolerated: set[str] | None = None,
+    work_done: Callable[[str], bool] | None = None,
 ) -> LaunchResult:
     """Start every spec on domain_id, wait for the ROS graph to show them,
     supervise them for options.duration_s (or until a signal), stop them.
 
     probe_factory is called after the children are started (never fork after
     DDS threads exist) and returns the graph view used for discovery.
+    work_done(name) says whether a node's part of the run was complete: if so,
+    a node that had to be killed at the end only hung in its teardown.
     """
     options = options or LaunchOptions()
     check_unique(specs)
@@ -99,9 +104,11 @@ def run_launch(
             raise
         result.outcomes = shutdown(children, options, stop, log)
     judge_departures(result, departed)
-    judge_shutdown(result, tolerated or set())
+    judge_shutdown(result, tolerated or set(), work_done or (lambda _name: False))
     for outcome in result.outcomes:
         log(f"{outcome.name} (pid {outcome.pid}): {outcome.how}, stopped by {outcome.stopped_by}")
+    if result.teardown_hangs:
+        log(f"teardown hung after a complete run (not a failure): {', '.join(result.teardown_hangs)}")
     log(("ok: " if result.ok else "FAILED: ") + result.reason)
     return result
 
@@ -140,7 +147,7 @@ def _supervise(
     while True:
         if on_poll is not None:
             on_poll(children)
-        if lead is not None and lead.poll() == 0:
+        if lead is not None and lead.poll() in (0, EXIT_TEARDOWN_HUNG):
             # the others were told to finish by the lead; give them the time to end on their own
             wait_all(children, options.sigint_timeout_s, stop, len(stop.received), options.poll_interval_s)
             return LaunchResult(EXIT_OK, f"{lead.name} ended the run", domain_id, seconds)

@@ -44,7 +44,7 @@ from cobot_safety.sim.protocol import (
     Phase,
     step_topic,
 )
-from cobot_safety.sim.spin import StopFlag, flush, spin, teardown, write_summary
+from cobot_safety.sim.spin import STOPPED_CLEANLY, StopFlag, flush, spin, teardown, write_summary
 from cobot_safety.sim.wire import LATCHED_QOS, PAYLOAD_QOS, STEP_QOS, to_time_msg
 
 GRAPH_CHECK_AFTER_S = 0.5  # waiting this long for an ack: look whether the member still exists
@@ -238,13 +238,15 @@ def main(argv: list[str] | None = None) -> int:
     stop.install()
     rclpy.init(args=full, signal_handler_options=SignalHandlerOptions.NO)
     node = ClockNode(args)
+    clean = False
     try:
         run_clock(node, stop)
         flush([node._control])
+        clean = node.finished is not None and node.finished.ok
     finally:
         if args.summary is not None:
-            write_summary(args.summary, node.summary())
-        teardown(node)
+            write_summary(args.summary, {**node.summary(), STOPPED_CLEANLY: clean})
+        teardown(node, clean)
     if node.finished is None:
         return 130 if stop.signal else 1
     return 0 if node.finished.ok else 3

@@ -23,6 +23,14 @@ from cobot_safety.files import write_atomic
 SLICE_S = 0.02
 TEARDOWN_S = 3.0  # within the launcher's grace after SIGINT
 DUMP_SIGNAL = signal.SIGUSR1  # the launcher sends it before SIGKILL: every thread's stack to stderr
+# A node whose run was complete and whose teardown then hung is ended by this signal (its default
+# action, sent by the kernel's timer: no Python code has to run), so that its exit status alone
+# tells the launcher "the work was done, only the teardown hung".  Popen's returncode is then
+# EXIT_TEARDOWN_HUNG; a teardown that hangs after an incomplete run still exits 1.
+TEARDOWN_HUNG_SIGNAL = signal.SIGALRM
+EXIT_TEARDOWN_HUNG = -TEARDOWN_HUNG_SIGNAL
+# The key of a node's summary that says its part of the run was complete when it was written.
+STOPPED_CLEANLY = "stopped_cleanly"
 
 
 class StopFlag:
@@ -114,16 +122,18 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
     stop.install()
     rclpy.init(args=full, signal_handler_options=SignalHandlerOptions.NO)
     node = None
+    clean = False
     try:
         node = make_node(args)
         spin([node], stop)
         if hasattr(node, "close"):
             node.close()  # a live host without a lead: its core finishes now
         flush(getattr(node, "flush_publishers", lambda: [])())
+        clean = exit_status(stop, node) == 0
     finally:
         if node is not None and args.summary is not None:
-            write_summary(args.summary, node.summary())
-        teardown(node)
+            write_summary(args.summary, {**node.summary(), STOPPED_CLEANLY: clean})
+        teardown(node, clean)
     return exit_status(stop, node)
 
 
@@ -134,23 +144,40 @@ def exit_status(stop: StopFlag, node: Any) -> int:
     return 128 + stop.signal if unfinished else 0
 
 
-def teardown(node: Any) -> None:
-    """Destroy the node and shut rclpy down, in at most TEARDOWN_S.
+def teardown(node: Any, clean: bool) -> None:
+    """Destroy the node and shut rclpy down, in at most TEARDOWN_S; the process ends right after.
 
     rclpy's teardown can hang inside DDS (destroying a publisher or the node)
     after a node's work is done; the launcher would then SIGKILL the node and
     fail a run whose bag and summary are complete.  Bounded, a hung teardown
-    ends the process after TEARDOWN_S with every thread's stack on stderr
-    (faulthandler's timer is a C thread: it fires even when the hang holds the GIL)."""
+    ends the process after TEARDOWN_S with every thread's stack on stderr.
+    After a ``clean`` run (the summary says so) the end is TEARDOWN_HUNG_SIGNAL,
+    and the timer stays armed until the process is gone, so that a hang while
+    the interpreter finalises is one too; after an unclean run it is exit 1.
+    Both timers fire without the GIL (the kernel's, faulthandler's C thread),
+    so a hang that holds it is bounded too."""
     import rclpy
 
-    faulthandler.dump_traceback_later(TEARDOWN_S, exit=True)
+    if clean:
+        faulthandler.register(TEARDOWN_HUNG_SIGNAL, all_threads=True, chain=True)  # stacks, then the default action
+        signal.setitimer(signal.ITIMER_REAL, TEARDOWN_S)
+    else:
+        faulthandler.dump_traceback_later(TEARDOWN_S, exit=True)
     try:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
     finally:
-        faulthandler.cancel_dump_traceback_later()
+        if not clean:
+            faulthandler.cancel_dump_traceback_later()
+
+
+def stopped_cleanly(summary: Path) -> bool:
+    """Whether a node's summary says its part of the run was complete (False when it wrote none)."""
+    try:
+        return json.loads(summary.read_text()).get(STOPPED_CLEANLY) is True
+    except (OSError, ValueError, AttributeError):
+        return False
 
 
 def write_summary(path: Path, data: dict[str, Any]) -> None:
