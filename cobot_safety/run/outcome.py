@@ -23,3 +23,5 @@ class RunOutcome:
     # node -> how it ended, for a node that ended unplanned while the others went on
     # ("killed by SIGKILL", "exit code 1"); the run fails, though it may have completed
     died: dict[str, str] = field(default_factory=dict)
+    # nodes whose part of the run was complete but whose teardown hung; reported, not a failure
+    teardown_hangs: list[str] = field(default_factory=list)

@@ -13,6 +13,10 @@ in which no node died unplanned no ``died``.
 config/nodes.yaml's ``recording.stamp_skew_limit`` from the time they were
 recorded (a device with another clock).  It is reported, not a failure: the
 figures and the verdicts come from log times, which the skew does not touch.
+
+``teardown_hangs`` (present when not empty) names the nodes whose part of the
+run was complete but whose teardown then hung (rclpy inside DDS); reported, not
+a failure: the verdict comes from what the run did.
 """
 
 from __future__ import annotations
@@ -79,6 +83,7 @@ class RunSummary:
     verification: dict[str, Any] | None = None  # the verifier's JSON, with --verify
     died: dict[str, Death] = field(default_factory=dict)  # node -> its unplanned end; the run fails
     stamp_skew: dict[str, StampSkew] | None = None  # topic -> its messages stamped off their log time
+    teardown_hangs: list[str] = field(default_factory=list)  # nodes that hung in teardown after a complete run
 
     @property
     def bag_read(self) -> bool:
@@ -107,6 +112,8 @@ class RunSummary:
             data["verification"] = self.verification
         if self.died:
             data["died"] = {k: {"how": d.how, "at": d.at} for k, d in self.died.items()}
+        if self.teardown_hangs:
+            data["teardown_hangs"] = list(self.teardown_hangs)
         return data
 
     @classmethod
@@ -126,7 +133,8 @@ class RunSummary:
             phase_changes=None if changes is None else [(t, f, p) for t, f, p in changes],
             verification=data.get("verification"),
             died={k: Death(d["how"], d["at"]) for k, d in data.get("died", {}).items()},
-            stamp_skew=None if skew is None else {k: StampSkew.from_json(v) for k, v in skew.items()})
+            stamp_skew=None if skew is None else {k: StampSkew.from_json(v) for k, v in skew.items()},
+            teardown_hangs=list(data.get("teardown_hangs", [])))
 
     def figures(self) -> dict[str, Any]:
         """The JSON of FIGURES (null where the bag did not give one)."""
@@ -156,6 +164,8 @@ class RunSummary:
             out.append(f"  stamp skew: {skew.describe(topic)}")
         if self.dropped:
             out.append("  left the run: " + "; ".join(f"{k}: {v}" for k, v in self.dropped.items()))
+        if self.teardown_hangs:
+            out.append("  teardown hung after a complete run (not a failure): " + ", ".join(self.teardown_hangs))
         return out
 
 
@@ -191,7 +201,7 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
         ok=bool(outcome.ok and clock.get("ok")), reason=clock.get("reason", outcome.reason), sim_seconds=sim,
         wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
         real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),
-        killed=outcome.killed, died=_deaths(outcome, clock))
+        killed=outcome.killed, died=_deaths(outcome, clock), teardown_hangs=list(outcome.teardown_hangs))
     if not (snooper.get("complete") and bag.exists()):
         return RunSummary(**common, recorded=snooper.get("recorded", {}), cycle_completed=False,
                           lost={"bag": "incomplete: the snooper did not finish"}), []

@@ -69,3 +69,11 @@ def test_a_node_that_died_is_named_and_fails_the_run() -> None:
     assert data["died"] == {"safety_controller": {"how": "killed by SIGKILL", "at": 3.2}}
     assert RunSummary.from_json(data) == summary and not summary.passed
     assert "  died: safety_controller (killed by SIGKILL) at 3.2 s sim" in summary.lines()
+
+
+def test_a_teardown_hang_after_a_complete_run_is_named_and_fails_nothing() -> None:
+    summary = complete(verification={"verdict": "PASS", "properties": []}, teardown_hangs=["robot"])
+    data = json.loads(summary.dumps())
+    assert data["teardown_hangs"] == ["robot"]
+    assert RunSummary.from_json(data) == summary and summary.passed
+    assert "  teardown hung after a complete run (not a failure): robot" in summary.lines()
