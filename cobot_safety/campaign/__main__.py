@@ -108,6 +108,8 @@ def _lines(s: dict[str, Any]) -> list[str]:
            f"{s['wall_seconds']:.0f} s; report {s['report']}"]
     out += [f"  test {f['test']}: {f['property']} {f['verdict']}" + (f" at {f['time']:.2f} s" if f["time"] is not None else "")
             + f": {f['situation']}" for f in s["failed"]]
+    out += [f"  test {t}: teardown hung in {', '.join(nodes)} after a complete run (not a failure)"
+            for t, nodes in s["teardown_hangs"]["tests"].items()]
     return out
 
 

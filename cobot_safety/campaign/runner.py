@@ -114,6 +114,7 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
         result.update(status="error", error=f"{reason}; the end of its log:\n{tail}")
     else:
         result["summary"] = summary.figures()
+        result["teardown_hangs"] = list(summary.teardown_hangs)  # reported, not a failure
         result["verification"] = verification
         result["seconds"].update(run=summary.run_wall_seconds, verify=verification.get("seconds"))
         trace = trace_of(folder / "bag")

@@ -86,6 +86,10 @@ class Session:
                       "campaign seed": str(self.plan.seed), "composed": str(self.plan.compose),
                       "test vector": f"{', '.join(self.campaign.wait_names)}: uniform with sum {self.campaign.total:g} s",
                       "wall time of this run": f"{wall:.0f} s"}
+        hangs = {r["test"]: r["teardown_hangs"] for r in results if r.get("teardown_hangs")}
+        if hangs:
+            parameters["teardown hangs (not failures)"] = "; ".join(
+                f"test {t}: {', '.join(nodes)}" for t, nodes in sorted(hangs.items()))
         write_report(report, f"Campaign {self.campaign.name}: {len(results)} tests", parameters, results, coverage,
                      self.cell, table_name)
         failed = [{"test": r["test"], "property": f["property"], "factor": f.get("factor"), "verdict": f["verdict"],
@@ -99,6 +103,7 @@ class Session:
                    "failed_tests": [r["test"] for r in results if r["status"] != "passed"], "failed": failed,
                    "coverage": {"situations": list(situations), "phases": list(phases),
                                 "missing": _missing(coverage, self.cell)},
+                   "teardown_hangs": {"count": sum(len(n) for n in hangs.values()), "tests": hangs},
                    "wall_seconds": round(wall, 1), "report": str(report), "seconds": _seconds(results)}
         write_json(self.out / "summary.json", summary)
         return summary
