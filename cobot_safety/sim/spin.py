@@ -29,7 +29,8 @@ DUMP_SIGNAL = signal.SIGUSR1  # the launcher sends it before SIGKILL: every thre
 # EXIT_TEARDOWN_HUNG; a teardown that hangs after an incomplete run still exits 1.
 TEARDOWN_HUNG_SIGNAL = signal.SIGALRM
 EXIT_TEARDOWN_HUNG = -TEARDOWN_HUNG_SIGNAL
-# The key of a node's summary that says its part of the run was complete when it was written.
+# The key of a node's summary that says its part of the run was complete when it was written
+# (a lockstep or live member's own flag of that name, and the process ending as planned).
 STOPPED_CLEANLY = "stopped_cleanly"
 
 
@@ -129,7 +130,7 @@ def node_process(parser: argparse.ArgumentParser, make_node: Callable[[argparse.
         if hasattr(node, "close"):
             node.close()  # a live host without a lead: its core finishes now
         flush(getattr(node, "flush_publishers", lambda: [])())
-        clean = exit_status(stop, node) == 0
+        clean = exit_status(stop, node) == 0 and getattr(node, STOPPED_CLEANLY, True)
     finally:
         if node is not None and args.summary is not None:
             write_summary(args.summary, {**node.summary(), STOPPED_CLEANLY: clean})

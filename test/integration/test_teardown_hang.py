@@ -21,6 +21,7 @@ import pytest
 from twin_run import run_graph
 
 HANG_NODE = "COBOT_TEST_HANG_IN_DESTROY"
+CRASH_NODE = "COBOT_TEST_CRASH_IN_RUN"
 SITECUSTOMIZE = f'''
 import os
 if os.environ.get("{HANG_NODE}"):
@@ -36,6 +37,19 @@ if os.environ.get("{HANG_NODE}"):
         return _destroy(self)
 
     rclpy.node.Node.destroy_node = destroy_node
+if os.environ.get("{CRASH_NODE}"):
+    import cobot_safety.sim.spin as _spin
+
+    _spin_all = _spin.spin
+
+    def spin(nodes, stop, context=None, until=None, pollers=()):
+        if nodes[0].get_name() != os.environ["{CRASH_NODE}"]:
+            return _spin_all(nodes, stop, context, until, pollers)
+        _spin_all(nodes, stop, context, lambda: nodes[0].steps_run >= 20, pollers)
+        print("planted: " + nodes[0].get_name() + " crashes 20 steps into the run", flush=True)
+        raise RuntimeError("planted crash")  # its traceback comes after the teardown, which hangs
+
+    _spin.spin = spin
 '''
 
 
@@ -78,3 +92,12 @@ def test_a_composed_run_whose_robot_hangs_in_teardown_ends_and_reports_it(tmp_pa
     assert summary["teardown_hangs"] == ["robot"]
     assert summary["ok"] and summary["lost"] == {} and summary["factors"] is not None  # the bag is complete
     assert done.returncode == 0, done.stderr[-3000:]
+
+
+def test_a_node_that_crashed_and_then_hangs_in_teardown_still_fails_the_run(tmp_path, hang_env) -> None:
+    hang_env.update({HANG_NODE: "robot", CRASH_NODE: "robot"})
+    done, summary = run_graph("--sim-limit", "6", "--bag", str(tmp_path / "b"), env=hang_env, timeout=240)
+    assert summary is not None, done.stderr[-3000:]
+    assert "planted: robot crashes" in done.stderr and "planted: destroy_node of robot hangs" in done.stderr
+    assert done.returncode == 1 and not summary["ok"]
+    assert summary["died"]["robot"]["how"] == "exit code 1" and "teardown_hangs" not in summary
