@@ -152,11 +152,11 @@ def teardown(node: Any, clean: bool) -> None:
     after a node's work is done; the launcher would then SIGKILL the node and
     fail a run whose bag and summary are complete.  Bounded, a hung teardown
     ends the process after TEARDOWN_S with every thread's stack on stderr.
-    After a ``clean`` run (the summary says so) the end is TEARDOWN_HUNG_SIGNAL,
-    and the timer stays armed until the process is gone, so that a hang while
-    the interpreter finalises is one too; after an unclean run it is exit 1.
-    Both timers fire without the GIL (the kernel's, faulthandler's C thread),
-    so a hang that holds it is bounded too."""
+    After a ``clean`` run (the summary says so) the end is TEARDOWN_HUNG_SIGNAL;
+    after an unclean run it is exit 1.  Both timers fire without the GIL (the
+    kernel's, faulthandler's C thread), so a hang that holds it is bounded too.
+    (A hang later, while the interpreter finalises, ends in the launcher's
+    SIGKILL; the summary tells it the run was complete.)"""
     import rclpy
 
     if clean:
@@ -169,7 +169,9 @@ def teardown(node: Any, clean: bool) -> None:
             node.destroy_node()
         rclpy.try_shutdown()
     finally:
-        if not clean:
+        if clean:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        else:
             faulthandler.cancel_dump_traceback_later()
 
 
