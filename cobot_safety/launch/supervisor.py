@@ -2,8 +2,9 @@
 
 Exit codes of a launch, so that scripts can tell the causes apart:
 0 all nodes ran and stopped cleanly (a node whose teardown hung after its
-part of the run was complete counts as stopped, and is listed); 1 a node crashed, exited early or had to
-be killed (or, among the nodes that may leave, died while the others went on);
+part of the run was complete counts as stopped, and is listed); 1 a node
+crashed, exited early or had to be killed (or, among the nodes that may leave,
+died while the others went on);
 3 the nodes did not discover each other in time; 128+N the launcher was
 stopped by signal N (130 for SIGINT, 143 for SIGTERM).
 
