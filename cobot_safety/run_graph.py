@@ -89,7 +89,7 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-def _options(args: argparse.Namespace) -> RunPlan:
+def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
     """The run's plan from the command line and the configuration folder (ModelError, ValueError on bad input)."""
     folder = TwinFolder.installed()
     cell, topics, geometry, twin = folder.cell, folder.topics, folder.geometry, folder.twin
@@ -105,7 +105,7 @@ def _options(args: argparse.Namespace) -> RunPlan:
     bag.parent.mkdir(parents=True, exist_ok=True)
     meta = {bags.META_SEED: str(args.seed), bags.META_SCENARIO: scenario.file, bags.META_WAITS: json.dumps(scenario.waits),
             bags.META_CONTROLLER: chosen.name, bags.META_STEP: f"{twin.step:g}",
-            bags.META_COMMAND: shlex.join(["python", "-m", "cobot_safety.run_graph", *sys.argv[1:]])}
+            bags.META_COMMAND: shlex.join(["python", "-m", "cobot_safety.run_graph", *argv])}
     if chosen.file is not None:
         meta[bags.META_CONTROLLER_SHA256] = hashlib.sha256(chosen.file.read_bytes()).hexdigest()
     if chosen.mismatch:
@@ -164,18 +164,29 @@ def _controller(name: str | None, folder: ConfigFolder, cell: Cell, allow_mismat
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    code, summary, report = execute(args, sys.argv[1:] if argv is None else argv)
+    if summary is not None:
+        _print(summary, report, args.json)
+    return code
+
+
+def execute(args: argparse.Namespace, argv: list[str]) -> tuple[int, RunSummary | None, list[str]]:
+    """One run in this process: (exit status, its summary, the report lines); no summary for bad input.
+
+    A campaign's warm worker calls this test after test, so that imports and set-up are paid once;
+    ``argv`` is what the bag's metadata records as the command."""
     if problem := _refused(args):
         print(f"run_graph: error: {problem}", file=sys.stderr)
-        return EXIT_USAGE
+        return EXIT_USAGE, None, []
     with tempfile.TemporaryDirectory(prefix="cobot-run-") as tmp:
         summaries = Path(tmp)
         try:
-            plan = _options(args)
+            plan = _options(args, argv)
             nodes = build(plan.graph, summaries)
             lease = lease_domain_id(args.domain_id)
         except (ModelError, ValueError, ConfigNotFound, DomainUnavailableError, OSError) as exc:
             print(f"run_graph: error: {exc}", file=sys.stderr)
-            return EXIT_USAGE
+            return EXIT_USAGE, None, []
         with lease:
             print(f"[launch] {lease.describe()}", file=sys.stderr, flush=True)
             if note := environment_note(args.domain_id):
@@ -188,10 +199,9 @@ def main(argv: list[str] | None = None) -> int:
             for path in summaries.glob("*.json"):
                 shutil.copy(path, args.keep_summaries / path.name)
         summary, report = summarise(plan, nodes, summaries, outcome, wall)
-    _print(summary, report, args.json)
     if not outcome.ok:
-        return outcome.exit_code or EXIT_FAILED
-    return 0 if summary.passed else EXIT_FAILED
+        return outcome.exit_code or EXIT_FAILED, summary, report
+    return (0 if summary.passed else EXIT_FAILED), summary, report
 
 
 def _refused(args: argparse.Namespace) -> str | None:
