@@ -86,6 +86,10 @@ class RobotNode(NodeCore):
     def live_timing(self) -> LiveTiming:
         return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["robot"]))
 
+    def on_destroy(self) -> None:
+        """Its pybullet connection goes with the node: a campaign's warm worker builds graph after graph."""
+        self.scene.close()
+
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         topic = self.topic_of
         goal = None

@@ -43,6 +43,10 @@ class _SensorNode(NodeCore):
     def live_timing(self) -> LiveTiming:
         return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates[self.default_name]))
 
+    def on_destroy(self) -> None:
+        """Its pybullet connection goes with the node: a campaign's warm worker builds graph after graph."""
+        self.scene.close()
+
     def _pose_scene(self, inbox: Any) -> None:
         joints = inbox.latest(self.t_joints)
         if joints is not None:

@@ -59,6 +59,10 @@ class WelderNode(NodeCore):
     def live_timing(self) -> LiveTiming:
         return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["welder"]))
 
+    def on_destroy(self) -> None:
+        """Its pybullet connection goes with the node: a campaign's warm worker builds graph after graph."""
+        self.core.scene.close()
+
     def on_step(self, step: StepInfo, inbox: Any) -> None:
         requests = inbox.all(self.t_request)
         safety = [m for m in requests if m.requester == self.safety_requester]
