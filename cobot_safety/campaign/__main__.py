@@ -1,19 +1,24 @@
 """Randomised use-case test campaigns in the twin: `python -m cobot_safety.campaign`.
 
     python -m cobot_safety.campaign --use-case U|MU|FILE --tests N --seed S --out DIR
-        [--controller FILE|none|always-stop] [--jobs N] [--compose] [--snapshots] [--json] [--rerun K]
-    python -m cobot_safety.campaign compare --tests N --seed S --out DIR [--use-case U] [--jobs N] [--compose] [--json]
+        [--controller FILE|none|always-stop] [--jobs N | --cluster local:N|tcp://HOST:PORT] [--compose]
+        [--snapshots] [--json] [--rerun K]
+    python -m cobot_safety.campaign compare --tests N --seed S --out DIR [--use-case U] [--jobs N | --cluster C]
+        [--compose] [--json]
 
 Every test is a run_graph run with its own seed, ROS domain and bag, checked
-with the runtime properties.  DIR gets report.html (one file, opens offline)
-and summary.json; the summary is also printed last, as one JSON line.  Run
-the same command again to finish an interrupted campaign.  Exit status: 0
+with the runtime properties, on a warm worker: one of ``--jobs`` processes of
+this machine, or of a Dask cluster's (``--cluster``).  DIR gets report.html
+(one file, opens offline) and summary.json; the summary is also printed last,
+as one JSON line.  Run the same command again to finish an interrupted
+campaign.  Exit status: 0
 every test passed; 1 a test failed or could not run; 2 bad input.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import shlex
@@ -36,6 +41,9 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, required=True, help="the campaign's seed: every vector and run seed comes from it")
     p.add_argument("--out", type=Path, required=True, help="the campaign's folder (run again to finish it)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="tests run at once (default: the cores)")
+    p.add_argument("--cluster", default=None, metavar="local:N|tcp://HOST:PORT",
+                   help="run the tests on Dask: an embedded cluster of N worker processes, or an existing scheduler's "
+                        "workers (default: --jobs warm workers of this machine)")
     p.add_argument("--compose", action="store_true", help="each test's nodes in one process (faster)")
     p.add_argument("--json", action="store_true", help="print only the JSON summary")
 
@@ -78,18 +86,22 @@ def _progress(total: int, label: str) -> Any:
 
 
 def run_campaign(use_case: str, tests: int, seed: int, out: Path, controller: str, jobs: int, compose: bool,
-                 snapshots: bool, rerun: int | None, label: str, command: list[str]) -> dict[str, Any]:
+                 snapshots: bool, rerun: int | None, label: str, command: list[str],
+                 cluster: str | None = None) -> dict[str, Any]:
+    from cobot_safety.campaign.cluster import Cluster
     from cobot_safety.campaign.session import Session
 
+    on = Cluster.parse(cluster) if cluster is not None else None  # a bad address is refused before anything runs
     session = Session.open(use_case, tests, seed, out, controller, compose, snapshots)
     if rerun is not None:
         session.forget(rerun)
+    where = f"{min(jobs, max(1, len(session.todo)))} at a time" if on is None else f"on {on.describe()}"
     print(f"[campaign] {label}: {len(session.done)} of {len(session.plan.vectors)} tests done already, "
-          f"{len(session.todo)} to run, {min(jobs, max(1, len(session.todo)))} at a time; in {out}", file=sys.stderr, flush=True)
+          f"{len(session.todo)} to run, {where}; in {out}", file=sys.stderr, flush=True)
     bar, hear = _progress(len(session.todo), label)
     started = time.perf_counter()
     try:
-        session.run(jobs, lambda i: shlex.join([*command, "--rerun", str(i)]), hear)
+        session.run(jobs, cluster, lambda i: shlex.join([*command, "--rerun", str(i)]), hear)
     finally:
         bar.close()
     return session.finish(time.perf_counter() - started)
@@ -121,19 +133,22 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_BAD_INPUT
     base = ["python", "-m", "cobot_safety.campaign", "--use-case", args.use_case, "--tests", str(args.tests),
             "--seed", str(args.seed), "--out"]
+    on_cluster = ["--cluster", args.cluster] if args.cluster else []
+    run = functools.partial(run_campaign, cluster=args.cluster)
     try:
         if comparing:
             from cobot_safety.campaign.compare import compare
 
             summary = compare(args.use_case, args.tests, args.seed, args.out, args.jobs, args.compose,
-                              lambda c, out: [*base, str(out), "--controller", c, *(["--compose"] if args.compose else [])],
-                              run_campaign)
+                              lambda c, out: [*base, str(out), "--controller", c, *(["--compose"] if args.compose else []),
+                                              *on_cluster],
+                              run)
             _print(summary, args.json, [f"compare: report {summary['report']}"])
             return 0 if summary["ok"] else EXIT_FAILED
         command = [*base, str(args.out), *(["--controller", args.controller] if args.controller != "default" else []),
-                   *(["--compose"] if args.compose else []), *(["--snapshots"] if args.snapshots else [])]
-        summary = run_campaign(args.use_case, args.tests, args.seed, args.out, args.controller, args.jobs, args.compose,
-                               args.snapshots, args.rerun, args.use_case, command)
+                   *(["--compose"] if args.compose else []), *(["--snapshots"] if args.snapshots else []), *on_cluster]
+        summary = run(args.use_case, args.tests, args.seed, args.out, args.controller, args.jobs, args.compose,
+                      args.snapshots, args.rerun, args.use_case, command)
     except (ModelError, ConfigNotFound, CampaignMismatch, ValueError) as exc:
         print(f"campaign: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

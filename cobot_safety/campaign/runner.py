@@ -1,40 +1,39 @@
-"""Run a campaign's tests: each a whole run_graph run with --verify, in parallel, then read back.
+"""Run a campaign's tests: each a whole run_graph run with --verify, in a warm worker, then read back.
 
-A test is a child process (``python -m cobot_safety.run_graph --json --verify``)
-with its own seed and its own leased ROS_DOMAIN_ID, writing its bag into the
-test's folder.  The child dies with the campaign (PR_SET_PDEATHSIG), so an
-interrupted campaign leaves no run behind to write into a folder that the
-restart clears.  After the run, the bag is read once more here: what the
-test showed (coverage), its timeline, and where everybody was at each
-failure.
+A test is a run_graph run (``run_graph.execute``, in the worker's own
+process) with its own seed and its own leased ROS_DOMAIN_ID, writing its bag
+and its log into the test's folder.  Where the worker runs is the caller's
+choice (pool.py: warm processes on this machine; cluster.py: Dask workers);
+whoever runs it hands back the result record, and the session writes it, so
+the store's resume rule holds whatever ran the test.  After the run, the bag
+is read once more where it was written: what the test showed (coverage), its
+timeline, and where everybody was at each failure.
 """
 
 from __future__ import annotations
 
-import ctypes
-import json
+import os
 import shlex
-import signal
-import subprocess
+import shutil
+import socket
 import sys
-import threading
 import time
-from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
-from dataclasses import asdict
+import traceback
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Combo, shown
-from cobot_safety.campaign.store import RESULT, Plan, folder_of, write_json
+from cobot_safety.campaign.store import Plan, folder_of
 from cobot_safety.campaign.vectors import TestVector
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.run.summary import RunSummary
 from cobot_safety.verify.trace import Trace
 
-PR_SET_PDEATHSIG = 1
-RUN_TIMEOUT_S = 900.0
+RUN_MODULE = ("-m", "cobot_safety.run_graph")
 
 
 def combo_key(combo: Combo) -> str:
@@ -42,7 +41,7 @@ def combo_key(combo: Combo) -> str:
 
 
 def run_command(plan: Plan, vector: TestVector, folder: Path) -> list[str]:
-    args = ["-m", "cobot_safety.run_graph", "--json", "--verify", "--scenario", plan.scenarios[vector.variant],
+    args = [*RUN_MODULE, "--json", "--verify", "--scenario", plan.scenarios[vector.variant],
             "--waits", ",".join(f"{w:g}" for w in vector.waits), "--seed", str(vector.seed), "--bag", str(folder / "bag")]
     if plan.controller != "default":
         args += ["--controller", plan.controller]
@@ -53,71 +52,74 @@ def run_command(plan: Plan, vector: TestVector, folder: Path) -> list[str]:
     return [sys.executable, *args]
 
 
-def _die_with_parent() -> None:
-    ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+@dataclass(frozen=True)
+class TestJob:
+    """One test as a worker gets it: the run_graph command (the engine is one of its options) and what
+    reading the bag back needs.  Small and plain, so that it pickles to a Dask worker and goes as JSON
+    to a local one."""
+
+    vector: TestVector
+    command: tuple[str, ...]
+    folder: str
+    scenario: str  # the variant's file name
+    wait_names: tuple[str, ...]
+    combos: tuple[Combo, ...]
+    rerun: str
+
+    @classmethod
+    def of(cls, plan: Plan, vector: TestVector, out: Path, combos: Sequence[Combo], rerun: str) -> TestJob:
+        folder = folder_of(out, vector.index)
+        return cls(vector, tuple(run_command(plan, vector, folder)), str(folder), Path(plan.scenarios[vector.variant]).name,
+                   plan.wait_names, tuple(tuple(c) for c in combos), rerun)
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> TestJob:
+        return cls(TestVector(**{**data["vector"], "waits": tuple(data["vector"]["waits"])}), tuple(data["command"]),
+                   data["folder"], data["scenario"], tuple(data["wait_names"]), tuple(tuple(c) for c in data["combos"]),
+                   data["rerun"])
 
 
-class Children:
-    """The running tests' processes, so that an interrupted campaign stops them and records nothing."""
-
-    def __init__(self) -> None:
-        self.stopping = threading.Event()
-        self._lock = threading.Lock()
-        self._running: set[subprocess.Popen[str]] = set()
-
-    def run(self, command: list[str], log: Path) -> tuple[int, str] | None:
-        """(exit code, stdout), or None when the campaign is stopping."""
-        with open(log, "w") as err:
-            child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=err, text=True, preexec_fn=_die_with_parent)
-            with self._lock:
-                self._running.add(child)
-            try:
-                stdout, _ = child.communicate(timeout=RUN_TIMEOUT_S)
-            except subprocess.TimeoutExpired:
-                child.kill()
-                stdout, _ = child.communicate()
-                stdout += "\n"  # no summary: the test records an error
-            finally:
-                with self._lock:
-                    self._running.discard(child)
-        return None if self.stopping.is_set() else (child.returncode, stdout)
-
-    def stop(self) -> None:
-        self.stopping.set()
-        with self._lock:
-            for child in self._running:
-                child.terminate()
+def record(job: TestJob, exit_code: int | None, wall: float) -> dict[str, Any]:
+    """A test's result record before the run's figures: what ran, where, and how it ended."""
+    vector = job.vector
+    return {"test": vector.index, "vector": asdict(vector), "waits": dict(zip(job.wait_names, vector.waits, strict=True)),
+            "scenario": job.scenario,
+            "seed": vector.seed, "command": shlex.join(["python", *job.command[1:]]), "rerun": job.rerun,
+            "exit_code": exit_code,
+            "seconds": {"test": round(wall, 3)}, "failures": [], "shown": {}, "error": None, "snapshots": [],
+            "worker": {"pid": os.getpid(), "host": socket.gethostname()}, "attempts": 1}
 
 
-def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequence[Combo], rerun: str,
-             children: Children) -> dict[str, Any] | None:
-    """Run one test and write its result (the last file of its folder); None if the campaign stopped meanwhile."""
-    folder = folder_of(out, vector.index)
-    folder.mkdir(parents=True, exist_ok=True)
-    command = run_command(plan, vector, folder)
+def set_error(result: dict[str, Any], folder: Path, reason: str) -> None:
+    log = folder / "log.txt"
+    tail = log.read_text(errors="replace")[-1500:] if log.exists() else ""
+    result.update(status="error", error=f"{reason}; the end of its log:\n{tail}")
+
+
+def run_one(job: TestJob, cell: Cell) -> dict[str, Any]:
+    """Run one test in this process and read its bag back: its result record (written by the caller).
+
+    The folder is cleared first: a worker lost mid-test may have left half of it."""
+    folder = Path(job.folder)
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.mkdir(parents=True)
     started = time.perf_counter()
-    done = children.run(command, folder / "log.txt")
-    if done is None:
-        return None
-    exit_code, stdout = done
-    wall = time.perf_counter() - started
-    result: dict[str, Any] = {
-        "test": vector.index, "vector": asdict(vector), "waits": dict(zip(plan.wait_names, vector.waits, strict=True)),
-        "scenario": Path(plan.scenarios[vector.variant]).name,
-        "seed": vector.seed, "command": shlex.join(["python", *command[1:]]), "rerun": rerun, "exit_code": exit_code,
-        "seconds": {"test": round(wall, 3)}, "failures": [], "shown": {}, "error": None}
-    summary = _summary(stdout)
+    with _stderr_to(folder / "log.txt"), _environment_kept():
+        exit_code, summary = _execute(list(job.command[len(RUN_MODULE) + 1:]))
+    result = record(job, exit_code, time.perf_counter() - started)
     verification = summary.verification if summary is not None else None
     if summary is None or verification is None or verification.get("verdict") == "BAD INPUT":
-        tail = (folder / "log.txt").read_text()[-1500:]
         reason = (verification or {}).get("error") or f"run_graph exited {exit_code}"
-        result.update(status="error", error=f"{reason}; the end of its log:\n{tail}")
+        set_error(result, folder, reason)
     else:
         result["summary"] = summary.figures()
         result["verification"] = verification
         result["seconds"].update(run=summary.run_wall_seconds, verify=verification.get("seconds"))
         trace = trace_of(folder / "bag")
-        result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in combos}
+        result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in job.combos}
         result["timeline"] = timeline(trace, cell)
         bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
         where = welder_distances(folder / "bag") if bad else {}
@@ -129,22 +131,48 @@ def run_test(plan: Plan, vector: TestVector, out: Path, cell: Cell, combos: Sequ
                                           "situation": f"{summary.reason}; lost {summary.lost}"})
     snapshots = folder / "snapshots"
     result["snapshots"] = sorted(p.name for p in snapshots.glob("*.png")) if snapshots.is_dir() else []
-    write_json(folder / RESULT, result)
     return result
 
 
-def _summary(stdout: str) -> RunSummary | None:
-    """The run's summary: run_graph's last JSON line (None if it printed none, or not a summary)."""
-    for line in reversed(stdout.strip().splitlines()):
-        try:
-            data = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        try:
-            return RunSummary.from_json(data)
-        except (KeyError, TypeError, AttributeError):
-            return None
-    return None
+def _execute(argv: list[str]) -> tuple[int, RunSummary | None]:
+    """run_graph in this process: its exit status and summary (None if it made none: bad input, a crash)."""
+    from cobot_safety import run_graph
+
+    try:
+        code, summary, _ = run_graph.execute(run_graph.parser().parse_args(argv), argv)
+    except SystemExit as exc:  # argparse refused the options
+        return (exc.code if isinstance(exc.code, int) else 2), None
+    except Exception:  # a crash of the run is the test's error, not the worker's
+        traceback.print_exc()
+        return 1, None
+    return code, summary
+
+
+@contextmanager
+def _environment_kept() -> Iterator[None]:
+    """The worker's environment as it was: a composed run puts its domain there, and the next test leases its own."""
+    saved = dict(os.environ)
+    try:
+        yield
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
+
+
+@contextmanager
+def _stderr_to(log: Path) -> Iterator[None]:
+    """The run's stderr (Python's, the C libraries', the node processes') into the test's log, as a child's was."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+    try:
+        os.dup2(fd, 2)
+        yield
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved, 2)
+        os.close(fd)
+        os.close(saved)
 
 
 def trace_of(bag: Path) -> Trace:
@@ -223,28 +251,3 @@ def failure(prop: dict[str, Any], trace: Trace, cell: Cell,
     if prop["verdict"] == "INCONCLUSIVE" and prop.get("obligation"):
         where = f"{where} ({prop['obligation']})" if where else prop["obligation"]
     return {"property": prop["name"], "factor": prop["factor"], "verdict": prop["verdict"], "time": t, "situation": where}
-
-
-def run_all(plan: Plan, todo: Sequence[TestVector], out: Path, cell: Cell, combos: Sequence[Combo], jobs: int,
-            rerun: Callable[[int], str], progress: Callable[[dict[str, Any]], None]) -> list[dict[str, Any]]:
-    """Run the tests, ``jobs`` at a time; ``progress`` hears of each result as it comes."""
-    results: list[dict[str, Any]] = []
-    pending = list(todo)
-    children = Children()
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        running: set[Future[dict[str, Any] | None]] = set()
-        try:
-            while pending or running:
-                while pending and len(running) < jobs:
-                    v = pending.pop(0)
-                    running.add(pool.submit(run_test, plan, v, out, cell, combos, rerun(v.index), children))
-                finished, running = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    result = future.result()
-                    if result is not None:
-                        results.append(result)
-                        progress(result)
-        except BaseException:
-            children.stop()
-            raise
-    return results

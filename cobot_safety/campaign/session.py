@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Combo, Coverage, all_combos, measure, names
 from cobot_safety.campaign.report import write_report
-from cobot_safety.campaign.runner import combo_key, run_all
+from cobot_safety.campaign.runner import TestJob, combo_key
 from cobot_safety.campaign.spec import Campaign, campaign_path, load_campaign
-from cobot_safety.campaign.store import Plan, forget, prepare, sha256, write_json
+from cobot_safety.campaign.store import RESULT, Plan, folder_of, forget, prepare, sha256, write_json
 from cobot_safety.campaign.vectors import TestVector, draw
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.model.cell import Cell, load_cell
@@ -67,8 +67,9 @@ class Session:
         self.done = [r for r in self.done if r["test"] != index]
         self.todo = [vector]  # only this one: the others stay as they are
 
-    def run(self, jobs: int, rerun: Callable[[int], str], hear: Callable[[dict[str, Any]], None]) -> None:
-        self.done += run_all(self.plan, self.todo, self.out, self.cell, self.combos, jobs, rerun, hear)
+    def run(self, jobs: int, cluster: str | None, rerun: Callable[[int], str],
+            hear: Callable[[dict[str, Any]], None]) -> None:
+        self.done += run_all(self.plan, self.todo, self.out, self.combos, jobs, cluster, rerun, hear)
         self.todo = []
 
     def finish(self, wall: float) -> dict[str, Any]:
@@ -99,9 +100,32 @@ class Session:
                    "failed_tests": [r["test"] for r in results if r["status"] != "passed"], "failed": failed,
                    "coverage": {"situations": list(situations), "phases": list(phases),
                                 "missing": _missing(coverage, self.cell)},
-                   "wall_seconds": round(wall, 1), "report": str(report), "seconds": _seconds(results)}
+                   "wall_seconds": round(wall, 1), "report": str(report), "seconds": _seconds(results),
+                   "retried": [r["test"] for r in results if r.get("attempts", 1) > 1]}
         write_json(self.out / "summary.json", summary)
         return summary
+
+
+def run_all(plan: Plan, todo: Sequence[TestVector], out: Path, combos: Sequence[Combo], jobs: int, cluster: str | None,
+            rerun: Callable[[int], str], progress: Callable[[dict[str, Any]], None]) -> list[dict[str, Any]]:
+    """Run the tests, ``jobs`` at a time on warm local workers, or on a Dask cluster (``local:N``,
+    ``tcp://HOST:PORT``); each result is written here as it comes, then ``progress`` hears of it."""
+    work = [TestJob.of(plan, v, out, combos, rerun(v.index)) for v in todo]
+    run_jobs: Callable[[Sequence[TestJob], int], Iterator[dict[str, Any]]]
+    if cluster is None:
+        from cobot_safety.campaign.pool import run_local as run_jobs
+    else:
+        from cobot_safety.campaign.cluster import Cluster
+
+        run_jobs = Cluster.parse(cluster).run
+    results: list[dict[str, Any]] = []
+    for result in run_jobs(work, jobs):
+        folder = folder_of(out, result["test"])
+        folder.mkdir(parents=True, exist_ok=True)  # a worker on another machine wrote its bag there, not here
+        write_json(folder / RESULT, result)
+        results.append(result)
+        progress(result)
+    return results
 
 
 def _missing(coverage: Coverage, cell: Cell) -> dict[str, list[list[str]]]:
