@@ -110,7 +110,9 @@ def run_all(plan: Plan, todo: Sequence[TestVector], out: Path, combos: Sequence[
             rerun: Callable[[int], str], progress: Callable[[dict[str, Any]], None]) -> list[dict[str, Any]]:
     """Run the tests, ``jobs`` at a time on warm local workers, or on a Dask cluster (``local:N``,
     ``tcp://HOST:PORT``); each result is written here as it comes, then ``progress`` hears of it."""
-    work = [TestJob.of(plan, v, out, combos, rerun(v.index)) for v in todo]
+    # a worker elsewhere has another working directory: it gets the folders' absolute paths
+    where = out if cluster is None else out.resolve()
+    work = [TestJob.of(plan, v, where, combos, rerun(v.index)) for v in todo]
     run_jobs: Callable[[Sequence[TestJob], int], Iterator[dict[str, Any]]]
     if cluster is None:
         from cobot_safety.campaign.pool import run_local as run_jobs
