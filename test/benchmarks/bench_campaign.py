@@ -5,10 +5,11 @@
 Runs one campaign (composed runs by default, two at a time) into a temporary
 folder and prints, per test on average:
 
-* the test's wall time: the child run_graph process from start to exit, and
-  reading its bag back for coverage and the timeline;
-* start-up: interpreter, imports, the nodes, DDS discovery, the matching of
-  the lockstep protocol, and the shutdown (the wall time less the two below);
+* the test's wall time: its run_graph run in a warm worker from start to
+  end, and reading its bag back for coverage and the timeline;
+* start-up: the nodes, DDS discovery, the matching of the lockstep protocol,
+  and the shutdown (the wall time less the two below; the worker's imports
+  are paid once, by its first test);
 * simulation: the lockstep stepping of the run (sim time over the real-time factor);
 * verification: the runtime properties on the bag;
 
