@@ -1,4 +1,4 @@
-"""Whole campaigns of real twin runs (composed, to stay fast): report, restart, misuse case, compare."""
+"""Whole campaigns of real twin runs (in memory, --engine direct, to stay fast; test_cluster runs DDS engines): report, restart, misuse case, compare."""
 
 from __future__ import annotations
 
@@ -28,7 +28,7 @@ def env(ros_child_env) -> dict[str, str]:
 
 
 def test_a_campaign_of_u_passes_and_writes_a_self_contained_report(tmp_path, env) -> None:
-    done, s = campaign("--use-case", "U", "--tests", 2, "--seed", 11, "--out", tmp_path / "c", "--compose", "--jobs", 2,
+    done, s = campaign("--use-case", "U", "--tests", 2, "--seed", 11, "--out", tmp_path / "c", "--engine", "direct", "--jobs", 2,
                        env=env)
     assert done.returncode == 0, done.stdout + done.stderr[-3000:]
     assert s is not None and s["tests"] == 2 and s["passed"] == 2 and s["failed"] == []
@@ -47,7 +47,7 @@ def test_a_campaign_of_u_passes_and_writes_a_self_contained_report(tmp_path, env
 def test_a_killed_campaign_finishes_on_the_same_command_without_redoing_tests(tmp_path, env) -> None:
     out = tmp_path / "c"
     args = [sys.executable, "-m", "cobot_safety.campaign", "--use-case", "U", "--tests", "3", "--seed", "12", "--out",
-            str(out), "--compose", "--jobs", "1"]
+            str(out), "--engine", "direct", "--jobs", "1"]
     first = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     result = out / "tests" / "001" / "result.json"
     deadline = time.monotonic() + TIMEOUT
@@ -65,7 +65,7 @@ def test_a_killed_campaign_finishes_on_the_same_command_without_redoing_tests(tm
 
 
 def test_the_misuse_case_fails_and_names_the_second_operator_and_the_welder(tmp_path, env) -> None:
-    done, s = campaign("--use-case", "MU", "--tests", 1, "--seed", 1, "--out", tmp_path / "c", "--compose", env=env)
+    done, s = campaign("--use-case", "MU", "--tests", 1, "--seed", 1, "--out", tmp_path / "c", "--engine", "direct", env=env)
     assert done.returncode == 1 and s is not None, done.stderr[-3000:]
     assert s["passed"] == 0 and s["failed"]
     named = [f for f in s["failed"] if "operator_2" in f["situation"] and "from the welder" in f["situation"]]
@@ -77,7 +77,7 @@ def test_the_misuse_case_fails_and_names_the_second_operator_and_the_welder(tmp_
 def test_compare_puts_the_controllers_side_by_side(tmp_path, env) -> None:
     # seed 26's first vector (variant U) keeps the operator at the bench for 10 s before placing the part, so without a
     # controller the robot welds just as the operator walks up: most vectors have none finish before that
-    done, s = campaign("compare", "--tests", 1, "--seed", 26, "--out", tmp_path / "cmp", "--compose", env=env)
+    done, s = campaign("compare", "--tests", 1, "--seed", 26, "--out", tmp_path / "cmp", "--engine", "direct", env=env)
     assert done.returncode == 0, done.stdout + done.stderr[-3000:]
     assert s is not None and s["ok"] and all(s["checks"].values())
     c = s["controllers"]

@@ -1,4 +1,4 @@
-"""Each variant of U shows, in a real composed twin run, the combination it exists for, and passes."""
+"""Each variant of U shows, in a real twin run (in memory), the combination it exists for, and passes."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ PURPOSE = {
 @pytest.mark.parametrize("variant", sorted(PURPOSE))
 def test_the_variant_shows_its_combination_and_passes(variant, tmp_path, ros_child_env, cell) -> None:
     bag = tmp_path / "bag"
-    done = subprocess.run([sys.executable, "-m", "cobot_safety.run_graph", "--compose", "--verify", "--json",
+    done = subprocess.run([sys.executable, "-m", "cobot_safety.run_graph", "--engine", "direct", "--verify", "--json",
                            "--scenario", str(config_dir() / "scenarios" / f"{variant}.yaml"), "--seed", "3",
                            "--bag", str(bag)], capture_output=True, text=True, timeout=300, env=ros_child_env)
     assert done.returncode == 0, done.stderr[-3000:]
