@@ -72,6 +72,16 @@ class ConfigFolder:
         return self.root / "nodes.yaml"
 
     @property
+    def safety_modes_file(self) -> Path:
+        """What each safety mode lets the robot do, and the separation rule (twin and UR adapter)."""
+        return self.root / "safety-modes.yaml"
+
+    @property
+    def ur_file(self) -> Path:
+        """The UR adapter's driver names and the cell's wiring into the robot's I/O."""
+        return self.root / "ur.yaml"
+
+    @property
     def default_controller(self) -> Path:
         """The shipped policy table."""
         return self.root / "controllers" / "default.json"

@@ -24,6 +24,4 @@ def speed_limit(modes: SafetyModes, mode: SafetyMode, separation: float | None) 
         return limit
     if separation is None:
         return 0.0
-    reserve = modes.human_speed * (modes.reaction_time + modes.stopping_time) + modes.intrusion + modes.uncertainty
-    allowed = (separation - reserve) / modes.stopping_time
-    return float(min(1.0, max(0.0, allowed / modes.max_robot_speed)))
+    return modes.separation.speed_fraction(separation)

@@ -25,10 +25,6 @@ class TwinFolder(ConfigFolder):
         return self.root / "twin.yaml"
 
     @property
-    def safety_modes_file(self) -> Path:
-        return self.root / "safety-modes.yaml"
-
-    @property
     def skills_file(self) -> Path:
         return self.root / "skills.yaml"
 

@@ -1,7 +1,8 @@
 """config/safety-modes.yaml: what each safety mode lets the robot do, and the parameters of
 the separation rule (ssmon) and of a transient contact (pflim).
 
-The physics that uses them (ISO/TS 15066) is the robot core's: cobot_twin.core.robot_limits.
+The physics that uses them (ISO/TS 15066) is the robot core's: cobot_twin.core.robot_limits; the
+separation rule itself is cobot_safety.model.separation, which the UR adapter shares.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from pathlib import Path
 from cobot_safety.config.fields import positive
 from cobot_safety.encodings import SafetyMode
 from cobot_safety.interface.bindings import member_name
+from cobot_safety.model.separation import SeparationRule, load_separation_rule
 from cobot_safety.model.source import load_yaml
 
 
@@ -28,12 +30,7 @@ class ModeLimits:
 class SafetyModes:
     file: str
     modes: dict[SafetyMode, ModeLimits]
-    human_speed: float
-    reaction_time: float
-    stopping_time: float
-    intrusion: float
-    uncertainty: float
-    max_robot_speed: float
+    separation: SeparationRule
     effective_mass: float
     stiffness: float
 
@@ -62,9 +59,5 @@ def load_safety_modes(path: Path) -> SafetyModes:
     if missing:
         raise section.fail("limits for every safety mode", "none for " + ", ".join(missing))
     contact = doc["contact"].only("effective_mass", "stiffness")
-    s = doc["separation"].only("human_speed", "reaction_time", "stopping_time", "intrusion", "uncertainty", "max_robot_speed")
-    return SafetyModes(file=str(path), modes=modes, human_speed=positive(s["human_speed"]),
-                       reaction_time=s["reaction_time"].number(), stopping_time=positive(s["stopping_time"]),
-                       intrusion=s["intrusion"].number(), uncertainty=s["uncertainty"].number(),
-                       max_robot_speed=positive(s["max_robot_speed"]), effective_mass=positive(contact["effective_mass"]),
-                       stiffness=positive(contact["stiffness"]))
+    return SafetyModes(file=str(path), modes=modes, separation=load_separation_rule(doc["separation"]),
+                       effective_mass=positive(contact["effective_mass"]), stiffness=positive(contact["stiffness"]))
