@@ -129,8 +129,9 @@ class DriverCalls:
         if isinstance(action, SetSlider):
             request: Any = SetSpeedSliderFraction.Request(speed_slider_fraction=action.fraction)
         elif isinstance(action, SetOutput):
-            request = SetIO.Request(fun=SetIO.Request.FUN_SET_DIGITAL_OUT, pin=action.pin,
-                                    state=SetIO.Request.STATE_ON if action.state else SetIO.Request.STATE_OFF)
+            # state is a float32: the int constants must become floats (an int is sent as 0)
+            state = SetIO.Request.STATE_ON if action.state else SetIO.Request.STATE_OFF
+            request = SetIO.Request(fun=SetIO.Request.FUN_SET_DIGITAL_OUT, pin=action.pin, state=float(state))
         else:
             assert isinstance(action, Trigger)
             request = TriggerSrv.Request()
