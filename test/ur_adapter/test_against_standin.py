@@ -74,7 +74,7 @@ class Cell:
         self.String = String
         self.status: list[SafetyModeRequest] = []
         self.gate: list[LightGateTrigger] = []
-        self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append, 50)
+        self.status_sub = self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append, 50)
         self.node.create_subscription(LightGateTrigger, "cell/light_barrier", self.gate.append, 50)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
@@ -128,9 +128,11 @@ def test_the_adapter_drives_the_standin_as_the_driver_wants(tmp_path, ros_domain
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     cell = Cell(ros_domain)
     try:
-        wait_until(lambda: cell.requests.get_subscription_count() and cell.order.get_subscription_count(),
-                   "the adapter and the stand-in to discover the cell side")
-        # the latched NORMAL, the program running and speed scaling 30.0 (percent) read as 0.3
+        wait_until(lambda: cell.requests.get_subscription_count() and cell.order.get_subscription_count()
+                   and cell.status_sub.get_publisher_count(), "the adapter and the stand-in to discover the cell side")
+        # the latched NORMAL (published before the adapter started), the program running, and speed
+        # scaling 30.0 (percent, from now on: the status it changes is sent after discovery) read as 0.3
+        cell.tell("scaling 30")
         known = "ur NORMAL, speed scaling 0.30, program running"
         first = wait_until(lambda: [s for s in cell.status if s.reason == known], "the robot's status known")[0]
         assert first.mode == SafetyMode.NORMAL

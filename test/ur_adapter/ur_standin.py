@@ -5,7 +5,8 @@ reliable volatile), safety_mode/robot_mode/robot_program_running latched (reliab
 transient-local, published only on change), speed_scaling in percent.
 
 It prints "ready", then one JSON line per service call it gets, and follows the test's
-orders on ur_standin/order (std_msgs/String): "curtain broken", "curtain clear", and how
+orders on ur_standin/order (std_msgs/String): "curtain broken", "curtain clear", "scaling P"
+(publish speed_scaling P, in percent, from now on), and how
 to answer set_speed_slider from now on: "slider ok", "slider refuse" (as an inactive
 controller does), "slider delay S" (answer after S seconds, as a robot that does not confirm).
 """
@@ -54,7 +55,8 @@ class Standin:
         c.create_publisher(Bool, "~/robot_program_running", LATCHED).publish(Bool(data=True))
         self.scaling = self.broadcaster.create_publisher(Float64, "~/speed_scaling", SYSTEM_DEFAULT)
         c.create_timer(1.0 / UR10_RATE_HZ, self.publish_io)
-        self.broadcaster.create_timer(0.1, lambda: self.scaling.publish(Float64(data=30.0)))  # percent
+        self.scaling_percent: float | None = None  # from the order "scaling P", then every 0.1 s
+        self.broadcaster.create_timer(0.1, self.publish_scaling)
         c.create_subscription(String, "ur_standin/order", self.order, 10)
 
     def record(self, **event: object) -> None:
@@ -67,10 +69,16 @@ class Standin:
         msg.digital_out_states = [Digital(pin=p, state=s) for p, s in enumerate(self.outputs)]
         self.io_states.publish(msg)
 
+    def publish_scaling(self) -> None:
+        if self.scaling_percent is not None:
+            self.scaling.publish(Float64(data=self.scaling_percent))
+
     def order(self, msg: String) -> None:
         what, _, value = msg.data.partition(" ")
         if what == "curtain":
             self.inputs[CURTAIN_PIN] = value != "broken"
+        elif what == "scaling":
+            self.scaling_percent = float(value)
         elif what == "slider":
             self.slider_behaviour = value
         self.record(order=msg.data)
