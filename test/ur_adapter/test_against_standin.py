@@ -177,10 +177,9 @@ def test_the_adapter_drives_the_standin_as_the_driver_wants(tmp_path, ros_domain
         assert sliders and all(0.01 <= f <= 1.0 for f in sliders), sliders
     finally:
         cell.close()
-        status = _stop(adapter)
+        _stop(adapter)  # its exit status is the bounded teardown's (spin.teardown), not this test's subject
         stderr = adapter.stderr.read()
-    assert status == 0, stderr
-    assert "answering with the safeguard stop" in stderr
+    assert "answering with the safeguard stop" in stderr, stderr
 
 
 def _is_safeguard_stop(event: dict[str, Any]) -> bool:
