@@ -9,6 +9,7 @@ methods below.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -26,10 +27,19 @@ class Contact:
     distance: float  # <= 0: touching or penetrating
 
 
+@dataclass(frozen=True)
+class Rays:
+    batches: tuple[tuple[list[list[float]], list[list[float]]], ...]  # (starts, ends) per rayTestBatch call
+
+
 class Scene:
     def __init__(self, cell: CellConfig, robot: bool = True) -> None:
         self.cell = cell
         self.client = pb.connect(pb.DIRECT)
+        # what each joint was last reset to, per body: a reset to the value a joint already has
+        # leaves the world as it is (no stepping: nothing else moves a joint), so it is skipped
+        self._joint_values: dict[int, dict[int, float]] = {}
+        self.version = 0  # counts the changes of the world's poses: equal versions, equal world
         self._static: list[int] = [self._static_body(s) for s in cell.static]
         self.robot: int | None = None
         self._robot_joints: list[int] = []
@@ -69,8 +79,18 @@ class Scene:
     # ------------------------------------------------------------ robot
     def set_robot(self, q: Sequence[float]) -> None:
         assert self.robot is not None
-        for j, value in zip(self._robot_joints, q, strict=True):
-            pb.resetJointState(self.robot, j, float(value), physicsClientId=self.client)
+        self._reset_joints(self.robot, self._robot_joints, [float(v) for v in q])
+
+    def _reset_joints(self, body: int, joints: Sequence[int], values: Sequence[float]) -> None:
+        """Pose ``joints`` of ``body``: the ones whose value changed, in one call."""
+        last = self._joint_values.setdefault(body, {})
+        changed = [(j, v) for j, v in zip(joints, values, strict=True) if not _same(last.get(j), v)]
+        if not changed:
+            return
+        pb.resetJointStatesMultiDof(body, [j for j, _ in changed], [[v] for _, v in changed],
+                                    physicsClientId=self.client)
+        last.update(changed)
+        self.version += 1
 
     def tcp(self) -> np.ndarray:
         assert self.robot is not None
@@ -97,10 +117,10 @@ class Scene:
                 joints[info[1].decode()] = j
                 links[j] = info[12].decode()
             self.humans[human_id], self._human_joints[human_id], self._human_links[human_id] = body, joints, links
+            self.version += 1
         body, joints = self.humans[human_id], self._human_joints[human_id]
-        for name, value in zip(names, positions, strict=True):
-            if name in joints:
-                pb.resetJointState(body, joints[name], float(value), physicsClientId=self.client)
+        known = [(joints[n], float(v)) for n, v in zip(names, positions, strict=True) if n in joints]
+        self._reset_joints(body, [j for j, _ in known], [v for _, v in known])
 
     def human_link_position(self, human_id: str, link: str) -> np.ndarray:
         body = self.humans[human_id]
@@ -129,18 +149,27 @@ class Scene:
             pb.removeBody(body, physicsClientId=self.client)
 
     # ------------------------------------------------------------ sensing
-    def ray_cast(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(hit fraction along each ray, 1.0 for none; body id hit, -1 for none)."""
-        fractions = np.ones(len(starts))
-        bodies = np.full(len(starts), -1)
+    @staticmethod
+    def rays(starts: np.ndarray, ends: np.ndarray) -> Rays:
+        """Rays in pybullet's batches, built once for the many casts of one sensor."""
         batch = pb.MAX_RAY_INTERSECTION_BATCH_SIZE
-        for lo in range(0, len(starts), batch):
-            hits = pb.rayTestBatch(starts[lo:lo + batch].tolist(), ends[lo:lo + batch].tolist(), physicsClientId=self.client)
-            for i, hit in enumerate(hits):
-                bodies[lo + i], fractions[lo + i] = hit[0], hit[2] if hit[0] >= 0 else 1.0
+        return Rays(tuple((starts[lo:lo + batch].tolist(), ends[lo:lo + batch].tolist())
+                          for lo in range(0, len(starts), batch)))
+
+    def ray_cast(self, rays: Rays) -> tuple[np.ndarray, np.ndarray]:
+        """(hit fraction along each ray, 1.0 for none; body id hit, -1 for none)."""
+        hits = [hit for starts, ends in rays.batches
+                for hit in pb.rayTestBatch(starts, ends, physicsClientId=self.client)]
+        bodies = np.array([hit[0] for hit in hits], dtype=int)
+        fractions = np.array([hit[2] if hit[0] >= 0 else 1.0 for hit in hits], dtype=float)
         return fractions, bodies
 
     def close(self) -> None:
         if self.client >= 0:
             pb.disconnect(physicsClientId=self.client)
             self.client = -1
+
+
+def _same(old: float | None, new: float) -> bool:
+    """The very value (a signed zero too: its sign can reach a sine), so a skipped reset is exact."""
+    return old == new and (new != 0.0 or math.copysign(1.0, old) == math.copysign(1.0, new))

@@ -39,10 +39,15 @@ class LaserScanner:
         self.origin = np.array(laser.position)
         self.starts = np.tile(self.origin, (laser.rays, 1))
         self.ends = self.origin + laser.range_max * np.stack([np.cos(world), np.sin(world), np.zeros(laser.rays)], axis=1)
+        self._rays = scene.rays(self.starts, self.ends)
+        self._seen: tuple[int, np.ndarray] | None = None  # (scene version, fractions) of the last cast
 
     def scan(self, dt: float, rng: np.random.Generator) -> Scan:
         laser = self.cell.laser
-        fractions, _bodies = self.scene.ray_cast(self.starts, self.ends)
+        if self._seen is None or self._seen[0] != self.scene.version:
+            # a world posed as at the last cast gives the same hits (pybullet is deterministic)
+            self._seen = (self.scene.version, self.scene.ray_cast(self._rays)[0])
+        fractions = self._seen[1]
         ranges = fractions * laser.range_max
         if laser.noise_sd > 0:
             ranges = ranges + rng.normal(0.0, laser.noise_sd, len(ranges))
@@ -63,8 +68,9 @@ class LightBarrier:
         (ex, ey), (rx, ry) = cell.barrier_emitter, cell.barrier_receiver
         self.starts = np.array([[ex, ey, z] for z in cell.barrier_heights])
         self.ends = np.array([[rx, ry, z] for z in cell.barrier_heights])
+        self._rays = scene.rays(self.starts, self.ends)
 
     def beams(self) -> BeamState:
         """A beam is broken by anything between emitter and receiver."""
-        fractions, _bodies = self.scene.ray_cast(self.starts, self.ends)
+        fractions, _bodies = self.scene.ray_cast(self._rays)
         return BeamState(int(np.sum(fractions < 1.0)), len(self.starts))
