@@ -34,15 +34,20 @@ class ConfigFolder:
 
     @classmethod
     def installed(cls) -> Self:
-        """The installed folder (or COBOT_SAFETY_CONFIG's), read afresh (ConfigNotFound if there is none)."""
-        return cls(config_dir())
+        """The installed folder (or COBOT_SAFETY_CONFIG's) by the name it is installed under
+        (ConfigNotFound if there is none); what it parses is shared as :meth:`shared` shares it."""
+        root = config_dir()
+        return cls(root, _shared_contents(root.resolve(), _last_edit(root.resolve())))
 
     @classmethod
     def shared(cls, root: Path | None = None) -> Self:
         """One object per folder, kind and process (default: the installed folder): composed
         nodes share the parsed, read-only files, the twin's nodes (a TwinFolder) and the
-        deployed ones (a ConfigFolder) too, instead of each parsing every file again."""
-        return _shared(cls, Path(root or config_dir()).resolve())
+        deployed ones (a ConfigFolder) too, instead of each parsing every file again.  A
+        folder whose files were edited since (a newer modification time) is read afresh, so
+        a process that runs test after test sees the folder as it is."""
+        folder = Path(root or config_dir()).resolve()
+        return _shared(cls, folder, _last_edit(folder))
 
     def load(self, name: str, loader: Callable[[], T]) -> T:
         """The contents ``name``, loaded by ``loader`` the first time they are asked for."""
@@ -117,11 +122,16 @@ class ConfigFolder:
         return topics
 
 
-@lru_cache(maxsize=None)
-def _shared(cls: type[ConfigFolder], root: Path) -> ConfigFolder:
-    return cls(root, _shared_contents(root))
+def _last_edit(root: Path) -> int:
+    """The newest modification time (ns) of the folder's files, 0 for none."""
+    return max((p.stat().st_mtime_ns for p in root.rglob("*") if p.is_file()), default=0)
 
 
 @lru_cache(maxsize=None)
-def _shared_contents(root: Path) -> dict[str, Any]:
+def _shared(cls: type[ConfigFolder], root: Path, edited: int) -> ConfigFolder:
+    return cls(root, _shared_contents(root, edited))
+
+
+@lru_cache(maxsize=None)
+def _shared_contents(root: Path, edited: int) -> dict[str, Any]:
     return {}

@@ -11,7 +11,7 @@ from typing import Any
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, InterfaceMap, load_interface
-from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.cell import Cell
 from cobot_safety.node_common import SAFETY_CONTROLLER
 from cobot_safety.verify.check import Verdict, check
 from cobot_safety.verify.properties import PropertyFile, load_properties
@@ -30,9 +30,8 @@ class VerifyPlan:
     controller: str
 
 
-@lru_cache(maxsize=1)
 def _cell() -> Cell:
-    return load_cell(ConfigFolder.installed().risk_model)
+    return ConfigFolder.installed().cell
 
 
 def verify_plan(props: Path | None, topics: InterfaceMap, controller: str = SAFETY_CONTROLLER) -> VerifyPlan:

@@ -3,6 +3,7 @@ and a mistake names the file, the line and the field, and the twin's folder exte
 
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
 
@@ -56,3 +57,16 @@ def test_one_shared_folder_per_folder_and_kind() -> None:
     assert twin.cell is ConfigFolder.shared(CONFIG).cell  # parsed once for the twin's and the deployed nodes
     assert ConfigFolder(CONFIG).cell is not twin.cell  # a folder of its own reads afresh
     assert twin.geometry.file == str(CONFIG / "cell.yaml")
+
+
+def test_a_shared_folder_is_read_afresh_once_a_file_is_edited(tmp_path, monkeypatch) -> None:
+    folder = tmp_path / "config"
+    shutil.copytree(CONFIG, folder)
+    monkeypatch.setenv("COBOT_SAFETY_CONFIG", str(folder))
+    settings = ConfigFolder.shared(folder).nodes
+    assert ConfigFolder.installed().nodes is settings  # the plan and the nodes of a run parse once
+    nodes = folder / "nodes.yaml"
+    stat = nodes.stat()
+    os.utime(nodes, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
+    assert ConfigFolder.shared(folder).nodes is not settings
+    assert ConfigFolder.installed().nodes is not settings
