@@ -10,8 +10,9 @@ methods below.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pybullet as pb
@@ -40,6 +41,8 @@ class Scene:
         # leaves the world as it is (no stepping: nothing else moves a joint), so it is skipped
         self._joint_values: dict[int, dict[int, float]] = {}
         self.version = 0  # counts the changes of the world's poses: equal versions, equal world
+        self._memo: dict[tuple, Any] = {}  # queries' answers in the world of version _memo_version
+        self._memo_version = 0
         self._static: list[int] = [self._static_body(s) for s in cell.static]
         self.robot: int | None = None
         self._robot_joints: list[int] = []
@@ -92,16 +95,26 @@ class Scene:
         last.update(changed)
         self.version += 1
 
+    def _remembered(self, key: tuple, ask: Callable[[], Any]) -> Any:
+        """A query's answer, asked of pybullet once per pose of the world (it is deterministic)."""
+        if self._memo_version != self.version:
+            self._memo, self._memo_version = {}, self.version
+        if key not in self._memo:
+            self._memo[key] = ask()
+        return self._memo[key]
+
     def tcp(self) -> np.ndarray:
         assert self.robot is not None
-        state = pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True, physicsClientId=self.client)
+        state = self._remembered(("tcp",), lambda: pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True,
+                                                                    physicsClientId=self.client))
         return np.array(state[4])
 
     def robot_link_positions(self) -> np.ndarray:
         """World positions of every robot link frame (for link speeds)."""
         assert self.robot is not None
-        states = pb.getLinkStates(self.robot, list(self._robot_links), computeForwardKinematics=True,
-                                  physicsClientId=self.client)
+        states = self._remembered(("links",), lambda: pb.getLinkStates(self.robot, list(self._robot_links),
+                                                                        computeForwardKinematics=True,
+                                                                        physicsClientId=self.client))
         return np.array([s[4] for s in states])
 
     def robot_link_names(self) -> list[str]:
@@ -133,7 +146,9 @@ class Scene:
             return []
         found = []
         links = self._human_links[human_id]
-        for pt in pb.getClosestPoints(self.robot, self.humans[human_id], margin, physicsClientId=self.client):
+        points = self._remembered(("contacts", human_id, margin), lambda: pb.getClosestPoints(
+            self.robot, self.humans[human_id], margin, physicsClientId=self.client))
+        for pt in points:
             found.append(Contact(self._robot_links.get(pt[3], "base_link"), links.get(pt[4], "pelvis"), tuple(pt[5]), pt[8]))
         return found
 
@@ -141,6 +156,7 @@ class Scene:
         """Is any part of the person within ``radius`` of ``center``?"""
         if human_id not in self.humans:
             return False
+        self.version += 1  # a probe comes and goes: what was remembered is asked afresh
         probe = pb.createCollisionShape(pb.GEOM_SPHERE, radius=radius, physicsClientId=self.client)
         body = pb.createMultiBody(0, probe, -1, basePosition=center, physicsClientId=self.client)
         try:

@@ -69,8 +69,11 @@ class LightBarrier:
         self.starts = np.array([[ex, ey, z] for z in cell.barrier_heights])
         self.ends = np.array([[rx, ry, z] for z in cell.barrier_heights])
         self._rays = scene.rays(self.starts, self.ends)
+        self._seen: tuple[int, BeamState] | None = None  # (scene version, beams) of the last cast
 
     def beams(self) -> BeamState:
         """A beam is broken by anything between emitter and receiver."""
-        fractions, _bodies = self.scene.ray_cast(self._rays)
-        return BeamState(int(np.sum(fractions < 1.0)), len(self.starts))
+        if self._seen is None or self._seen[0] != self.scene.version:
+            fractions, _bodies = self.scene.ray_cast(self._rays)
+            self._seen = (self.scene.version, BeamState(int(np.sum(fractions < 1.0)), len(self.starts)))
+        return self._seen[1]
