@@ -48,7 +48,8 @@ class ExactCdr:
         msgdef = self._defs.get(type_name)
         if msgdef is None:
             msgdef = self._defs[type_name] = self.store.get_msgdef(type_name)
-        return 4 + msgdef.getsize_cdr(0, msg, self.store)
+        # a type without strings or sequences has one size (rosbags' size_cdr, 0 for the others)
+        return 4 + (msgdef.size_cdr or msgdef.getsize_cdr(0, msg, self.store))
 
 
 class DirectRun:
