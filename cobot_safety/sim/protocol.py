@@ -99,21 +99,22 @@ class Plan:
 
 @dataclass
 class Counts:
-    """Messages published by members, per topic, cumulative; the members' acks report them."""
+    """Messages published by members, per topic, cumulative; the members' acks report them.
+    The sum over the members is kept as they report: the clock asks for it every phase."""
 
     by_member: dict[str, dict[str, int]] = field(default_factory=dict)
+    _total: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
 
     def report(self, member: str, counts: Mapping[str, int]) -> None:
         """A member's cumulative counts; counts never go back (acks can be re-delivered)."""
         mine = self.by_member.setdefault(member, {})
         for topic, n in counts.items():
-            mine[topic] = max(mine.get(topic, 0), int(n))
+            old = mine.get(topic, 0)
+            mine[topic] = new = max(old, int(n))
+            self._total[topic] = self._total.get(topic, 0) + new - old
 
     def totals(self) -> dict[str, int]:
-        total: Counter[str] = Counter()
-        for counts in self.by_member.values():
-            total.update(counts)
-        return dict(sorted(total.items()))
+        return dict(sorted(self._total.items()))
 
 
 @dataclass
