@@ -228,7 +228,7 @@ class RobotTwin:
                 kind = AccidentKind.RC if speed > limit + 1e-6 else AccidentKind.RT
                 out.accidents.append(Accident(kind, human, worst.robot_link, worst.human_link, speed,
                                               contact_force(self.modes, speed), s.mode))
-            s = self._grip(replace(s, q=tuple(q)), out)
+            s = self._grip(s, out)  # it reads the scene's tcp; the state takes q at the end
         activity, pending = s.activity, s.pending_activity
         if traj is not None and traj.done:
             traj = None
