@@ -137,6 +137,7 @@ class ProcessController:
         self.final = cell.risk.predicates.get(cell.risk.final)
         self.robot_var, self.welder_var = (a.activity_variable for a in cell.controllable)
         self.location_var = next(v for v, c in cell.risk.interface.channels.items() if c.channel == Channel.ROBOT_REGION)
+        self._enabled: dict[tuple[tuple[str, int], ...], str | None] = {}
 
     def initial(self, values: dict[str, int]) -> ProcessState:
         return ProcessState(tuple(sorted({**values, **self.skills.assume}.items())))
@@ -147,6 +148,14 @@ class ProcessController:
         return env
 
     def enabled(self, values: dict[str, int]) -> str | None:
+        """The first command whose guard holds; a function of the values alone, so each
+        combination the run meets is evaluated once."""
+        key = tuple(sorted(values.items()))
+        if key not in self._enabled:
+            self._enabled[key] = self._first_enabled(values)
+        return self._enabled[key]
+
+    def _first_enabled(self, values: dict[str, int]) -> str | None:
         env = self._env(values)
         for command in self.commands:
             try:
