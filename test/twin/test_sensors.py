@@ -62,3 +62,17 @@ def test_the_classifier_ignores_the_background_and_reports_the_nearest_intrusion
     assert (m.classification, m.distance, m.bearing) == (DistanceClass.CLOSE, 0.4, 0.5)
     with pytest.raises(ValueError, match="expected scans of 4 ranges"):
         c.classify(np.ones(5), -1.0, 0.5)
+
+
+def test_a_sensor_casts_again_whenever_someone_moved_and_sees_what_a_new_one_sees(scene, cell_config) -> None:
+    barrier, scanner = LightBarrier(cell_config, scene), LaserScanner(cell_config, scene)
+    for target, broken in [(None, False), ("place_left", True), ("place_left", True), (None, False)]:
+        stand(scene, cell_config, "bench_left", target)
+        assert (barrier.beams().broken > 0) is broken
+        quiet = np.random.default_rng(0)
+        seen = scanner.scan(0.1, quiet).ranges
+        assert np.array_equal(seen, LaserScanner(cell_config, scene).scan(0.1, np.random.default_rng(0)).ranges)
+    for pose in cell_config.robot.poses.values():  # the robot moves too
+        scene.set_robot(pose)
+        assert np.array_equal(scanner.scan(0.1, np.random.default_rng(1)).ranges,
+                              LaserScanner(cell_config, scene).scan(0.1, np.random.default_rng(1)).ranges)
