@@ -34,19 +34,20 @@ class ConfigFolder:
 
     @classmethod
     def installed(cls) -> Self:
-        """The installed folder (or COBOT_SAFETY_CONFIG's) by the name it is installed under
-        (ConfigNotFound if there is none); what it parses is shared as :meth:`shared` shares it."""
+        """The installed folder (or COBOT_SAFETY_CONFIG's), ConfigNotFound if there is none: an
+        object of its own on what :meth:`shared` shares of it (the same files, named alike)."""
         root = config_dir()
-        return cls(root, _shared_contents(root.resolve(), _last_edit(root.resolve())))
+        return cls(root, _shared_contents(root, _last_edit(root)))
 
     @classmethod
     def shared(cls, root: Path | None = None) -> Self:
-        """One object per folder, kind and process (default: the installed folder): composed
-        nodes share the parsed, read-only files, the twin's nodes (a TwinFolder) and the
-        deployed ones (a ConfigFolder) too, instead of each parsing every file again.  A
-        folder whose files were edited since (a newer modification time) is read afresh, so
-        a process that runs test after test sees the folder as it is."""
-        folder = Path(root or config_dir()).resolve()
+        """One object per folder, kind and process (default: the installed folder, named as
+        :meth:`installed` names it): composed nodes share the parsed, read-only files, the
+        twin's nodes (a TwinFolder) and the deployed ones (a ConfigFolder) too, and the run's
+        plan, instead of each parsing every file again.  A folder whose files were edited
+        since (a newer modification time) is read afresh, so a process that runs test after
+        test sees the folder as it is."""
+        folder = Path(root).resolve() if root else config_dir()
         return _shared(cls, folder, _last_edit(folder))
 
     def load(self, name: str, loader: Callable[[], T]) -> T:

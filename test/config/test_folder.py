@@ -63,10 +63,19 @@ def test_a_shared_folder_is_read_afresh_once_a_file_is_edited(tmp_path, monkeypa
     folder = tmp_path / "config"
     shutil.copytree(CONFIG, folder)
     monkeypatch.setenv("COBOT_SAFETY_CONFIG", str(folder))
-    settings = ConfigFolder.shared(folder).nodes
+    settings = ConfigFolder.shared().nodes
     assert ConfigFolder.installed().nodes is settings  # the plan and the nodes of a run parse once
+    assert ConfigFolder.installed() is not ConfigFolder.installed()
     nodes = folder / "nodes.yaml"
     stat = nodes.stat()
     os.utime(nodes, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
-    assert ConfigFolder.shared(folder).nodes is not settings
+    assert ConfigFolder.shared().nodes is not settings
     assert ConfigFolder.installed().nodes is not settings
+
+
+def test_the_installed_folder_and_a_folder_named_otherwise_keep_their_own_file_names(tmp_path, monkeypatch) -> None:
+    link = tmp_path / "installed"
+    link.symlink_to(CONFIG)
+    monkeypatch.setenv("COBOT_SAFETY_CONFIG", str(link))
+    assert TwinFolder.installed().geometry.file == str(link / "cell.yaml")
+    assert TwinFolder.shared(link).geometry.file == str(CONFIG / "cell.yaml")
