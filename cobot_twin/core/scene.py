@@ -9,8 +9,10 @@ methods below.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pybullet as pb
@@ -26,10 +28,21 @@ class Contact:
     distance: float  # <= 0: touching or penetrating
 
 
+@dataclass(frozen=True)
+class Rays:
+    batches: tuple[tuple[list[list[float]], list[list[float]]], ...]  # (starts, ends) per rayTestBatch call
+
+
 class Scene:
     def __init__(self, cell: CellConfig, robot: bool = True) -> None:
         self.cell = cell
         self.client = pb.connect(pb.DIRECT)
+        # what each joint was last reset to, per body: a reset to the value a joint already has
+        # leaves the world as it is (no stepping: nothing else moves a joint), so it is skipped
+        self._joint_values: dict[int, dict[int, float]] = {}
+        self.version = 0  # counts the changes of the world's poses: equal versions, equal world
+        self._memo: dict[tuple, Any] = {}  # queries' answers in the world of version _memo_version
+        self._memo_version = 0
         self._static: list[int] = [self._static_body(s) for s in cell.static]
         self.robot: int | None = None
         self._robot_joints: list[int] = []
@@ -69,19 +82,39 @@ class Scene:
     # ------------------------------------------------------------ robot
     def set_robot(self, q: Sequence[float]) -> None:
         assert self.robot is not None
-        for j, value in zip(self._robot_joints, q, strict=True):
-            pb.resetJointState(self.robot, j, float(value), physicsClientId=self.client)
+        self._reset_joints(self.robot, self._robot_joints, [float(v) for v in q])
+
+    def _reset_joints(self, body: int, joints: Sequence[int], values: Sequence[float]) -> None:
+        """Pose ``joints`` of ``body``: the ones whose value changed, in one call."""
+        last = self._joint_values.setdefault(body, {})
+        changed = [(j, v) for j, v in zip(joints, values, strict=True) if not _same(last.get(j), v)]
+        if not changed:
+            return
+        pb.resetJointStatesMultiDof(body, [j for j, _ in changed], [[v] for _, v in changed],
+                                    physicsClientId=self.client)
+        last.update(changed)
+        self.version += 1
+
+    def _remembered(self, key: tuple, ask: Callable[[], Any]) -> Any:
+        """A query's answer, asked of pybullet once per pose of the world (it is deterministic)."""
+        if self._memo_version != self.version:
+            self._memo, self._memo_version = {}, self.version
+        if key not in self._memo:
+            self._memo[key] = ask()
+        return self._memo[key]
 
     def tcp(self) -> np.ndarray:
         assert self.robot is not None
-        state = pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True, physicsClientId=self.client)
+        state = self._remembered(("tcp",), lambda: pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True,
+                                                                    physicsClientId=self.client))
         return np.array(state[4])
 
     def robot_link_positions(self) -> np.ndarray:
         """World positions of every robot link frame (for link speeds)."""
         assert self.robot is not None
-        states = pb.getLinkStates(self.robot, list(self._robot_links), computeForwardKinematics=True,
-                                  physicsClientId=self.client)
+        states = self._remembered(("links",), lambda: pb.getLinkStates(self.robot, list(self._robot_links),
+                                                                        computeForwardKinematics=True,
+                                                                        physicsClientId=self.client))
         return np.array([s[4] for s in states])
 
     def robot_link_names(self) -> list[str]:
@@ -97,10 +130,10 @@ class Scene:
                 joints[info[1].decode()] = j
                 links[j] = info[12].decode()
             self.humans[human_id], self._human_joints[human_id], self._human_links[human_id] = body, joints, links
+            self.version += 1
         body, joints = self.humans[human_id], self._human_joints[human_id]
-        for name, value in zip(names, positions, strict=True):
-            if name in joints:
-                pb.resetJointState(body, joints[name], float(value), physicsClientId=self.client)
+        known = [(joints[n], float(v)) for n, v in zip(names, positions, strict=True) if n in joints]
+        self._reset_joints(body, [j for j, _ in known], [v for _, v in known])
 
     def human_link_position(self, human_id: str, link: str) -> np.ndarray:
         body = self.humans[human_id]
@@ -113,7 +146,9 @@ class Scene:
             return []
         found = []
         links = self._human_links[human_id]
-        for pt in pb.getClosestPoints(self.robot, self.humans[human_id], margin, physicsClientId=self.client):
+        points = self._remembered(("contacts", human_id, margin), lambda: pb.getClosestPoints(
+            self.robot, self.humans[human_id], margin, physicsClientId=self.client))
+        for pt in points:
             found.append(Contact(self._robot_links.get(pt[3], "base_link"), links.get(pt[4], "pelvis"), tuple(pt[5]), pt[8]))
         return found
 
@@ -121,6 +156,7 @@ class Scene:
         """Is any part of the person within ``radius`` of ``center``?"""
         if human_id not in self.humans:
             return False
+        self.version += 1  # a probe comes and goes: what was remembered is asked afresh
         probe = pb.createCollisionShape(pb.GEOM_SPHERE, radius=radius, physicsClientId=self.client)
         body = pb.createMultiBody(0, probe, -1, basePosition=center, physicsClientId=self.client)
         try:
@@ -129,18 +165,27 @@ class Scene:
             pb.removeBody(body, physicsClientId=self.client)
 
     # ------------------------------------------------------------ sensing
-    def ray_cast(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(hit fraction along each ray, 1.0 for none; body id hit, -1 for none)."""
-        fractions = np.ones(len(starts))
-        bodies = np.full(len(starts), -1)
+    @staticmethod
+    def rays(starts: np.ndarray, ends: np.ndarray) -> Rays:
+        """Rays in pybullet's batches, built once for the many casts of one sensor."""
         batch = pb.MAX_RAY_INTERSECTION_BATCH_SIZE
-        for lo in range(0, len(starts), batch):
-            hits = pb.rayTestBatch(starts[lo:lo + batch].tolist(), ends[lo:lo + batch].tolist(), physicsClientId=self.client)
-            for i, hit in enumerate(hits):
-                bodies[lo + i], fractions[lo + i] = hit[0], hit[2] if hit[0] >= 0 else 1.0
+        return Rays(tuple((starts[lo:lo + batch].tolist(), ends[lo:lo + batch].tolist())
+                          for lo in range(0, len(starts), batch)))
+
+    def ray_cast(self, rays: Rays) -> tuple[np.ndarray, np.ndarray]:
+        """(hit fraction along each ray, 1.0 for none; body id hit, -1 for none)."""
+        hits = [hit for starts, ends in rays.batches
+                for hit in pb.rayTestBatch(starts, ends, physicsClientId=self.client)]
+        bodies = np.array([hit[0] for hit in hits], dtype=int)
+        fractions = np.array([hit[2] if hit[0] >= 0 else 1.0 for hit in hits], dtype=float)
         return fractions, bodies
 
     def close(self) -> None:
         if self.client >= 0:
             pb.disconnect(physicsClientId=self.client)
             self.client = -1
+
+
+def _same(old: float | None, new: float) -> bool:
+    """The very value (a signed zero too: its sign can reach a sine), so a skipped reset is exact."""
+    return old == new and (new != 0.0 or math.copysign(1.0, old) == math.copysign(1.0, new))
