@@ -69,7 +69,8 @@ def test_a_direct_run_creates_no_ros_context(tmp_path) -> None:
     from cobot_safety.run_graph import _options, parser
     from cobot_safety.sim.spin import StopFlag
 
-    plan = _options(parser().parse_args(["--engine", "direct", "--sim-limit", "1", "--bag", str(tmp_path / "bag")]))
+    argv = ["--engine", "direct", "--sim-limit", "1", "--bag", str(tmp_path / "bag")]
+    plan = _options(parser().parse_args(argv), argv)
     outcome = run_direct(build(plan.graph, tmp_path), plan, StopFlag())
     assert outcome.ok and outcome.processes == 1, outcome.reason
     assert (tmp_path / "bag").is_dir() and (tmp_path / "clock.json").exists()

@@ -100,4 +100,5 @@ def test_a_node_that_crashed_and_then_hangs_in_teardown_still_fails_the_run(tmp_
     assert summary is not None, done.stderr[-3000:]
     assert "planted: robot crashes" in done.stderr and "planted: destroy_node of robot hangs" in done.stderr
     assert done.returncode == 1 and not summary["ok"]
-    assert summary["died"]["robot"]["how"] == "exit code 1" and "teardown_hangs" not in summary
+    # the robot's hang is no teardown hang: it never finished its part (another node's real DDS hang may be listed)
+    assert summary["died"]["robot"]["how"] == "exit code 1" and "robot" not in summary.get("teardown_hangs", [])
