@@ -11,7 +11,6 @@ run that crashed did; the next test gets a new worker.
 
 from __future__ import annotations
 
-import ctypes
 import json
 import os
 import queue
@@ -27,14 +26,13 @@ from pathlib import Path
 from typing import IO, Any
 
 from cobot_safety.campaign.runner import TestJob, record, set_error
+from cobot_safety.launch.children import parent_death_hook
 
-PR_SET_PDEATHSIG = 1
 RUN_TIMEOUT_S = 900.0
 WORKER_MODULE = "cobot_safety.campaign.worker"
 
 
-def _die_with_parent() -> None:
-    ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+_DIE_WITH_CAMPAIGN = parent_death_hook(signal.SIGKILL)
 
 
 class WarmWorker:
@@ -43,7 +41,7 @@ class WarmWorker:
     def __init__(self) -> None:
         self.process = subprocess.Popen([sys.executable, "-m", WORKER_MODULE], stdin=subprocess.PIPE,
                                         stdout=subprocess.PIPE, text=True, start_new_session=True,
-                                        preexec_fn=_die_with_parent)
+                                        preexec_fn=_DIE_WITH_CAMPAIGN)
         self.timed_out = False
 
     def run(self, job: TestJob, timeout: float) -> dict[str, Any] | None:

@@ -19,9 +19,10 @@ from cobot_safety.launch.spec import NodeSpec
 _PR_SET_PDEATHSIG = 1
 
 
-def _parent_death_signal() -> Callable[[], None] | None:
-    """A pre-exec hook that makes Linux send the child SIGTERM when the
-    launcher dies, even by SIGKILL, so that no node outlives its launcher."""
+def parent_death_hook(sig: signal.Signals = signal.SIGTERM) -> Callable[[], None] | None:
+    """A pre-exec hook that makes Linux send the child ``sig`` when its parent
+    dies, even by SIGKILL, so that no child outlives the process that started it
+    (None where the C library has no prctl)."""
     name = ctypes.util.find_library("c")
     if name is None:
         return None
@@ -31,12 +32,12 @@ def _parent_death_signal() -> Callable[[], None] | None:
         return None
 
     def hook() -> None:
-        prctl(_PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+        prctl(_PR_SET_PDEATHSIG, sig, 0, 0, 0)
 
     return hook
 
 
-_PREEXEC = _parent_death_signal()
+_PREEXEC = parent_death_hook()  # a node gets SIGTERM: it still writes its summary
 
 
 def describe_returncode(code: int) -> str:
