@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any, Self, TypeVar
 
@@ -138,11 +137,23 @@ def _last_edit(root: Path) -> int:
     return max((p.stat().st_mtime_ns for p in root.rglob("*") if p.is_file()), default=0)
 
 
-@lru_cache(maxsize=None)
+# One entry per folder (and kind), replaced when the folder is edited: a warm worker that runs
+# test after test on folders it edits keeps only what it parsed of each folder's latest state.
+_CONTENTS: dict[Path, tuple[int, dict[str, Any]]] = {}
+_FOLDERS: dict[tuple[type, Path], tuple[int, ConfigFolder]] = {}
+
+
 def _shared(cls: type[ConfigFolder], root: Path, edited: int) -> ConfigFolder:
-    return cls(root, _shared_contents(root, edited))
+    kept = _FOLDERS.get((cls, root))
+    if kept is None or kept[0] != edited:
+        kept = (edited, cls(root, _shared_contents(root, edited)))
+        _FOLDERS[(cls, root)] = kept
+    return kept[1]
 
 
-@lru_cache(maxsize=None)
 def _shared_contents(root: Path, edited: int) -> dict[str, Any]:
-    return {}
+    kept = _CONTENTS.get(root)
+    if kept is None or kept[0] != edited:
+        kept = (edited, {})
+        _CONTENTS[root] = kept
+    return kept[1]

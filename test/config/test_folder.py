@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+import cobot_safety.config.folder as folder_module
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.config.nodes import load_node_settings
 from cobot_safety.model.source import ModelError
@@ -50,6 +51,13 @@ def test_a_bad_nodes_file_is_refused_with_its_location(tmp_path, old, new, messa
         load_node_settings(target)
 
 
+def edit(file: Path, folder: Path) -> None:
+    """Give ``file`` a modification time 1 s after the newest of ``folder`` (a checkout's files
+    have many), as an edit does."""
+    newest = max(p.stat().st_mtime_ns for p in folder.rglob("*") if p.is_file())
+    os.utime(file, ns=(file.stat().st_atime_ns, newest + 10**9))
+
+
 def test_one_shared_folder_per_folder_and_kind() -> None:
     assert ConfigFolder.shared(CONFIG) is ConfigFolder.shared(CONFIG)
     twin = TwinFolder.shared(CONFIG)
@@ -66,9 +74,7 @@ def test_a_shared_folder_is_read_afresh_once_a_file_is_edited(tmp_path, monkeypa
     settings = ConfigFolder.shared().nodes
     assert ConfigFolder.installed().nodes is settings  # the plan and the nodes of a run parse once
     assert ConfigFolder.installed() is not ConfigFolder.installed()
-    nodes = folder / "nodes.yaml"
-    stat = nodes.stat()
-    os.utime(nodes, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
+    edit(folder / "nodes.yaml", folder)
     assert ConfigFolder.shared().nodes is not settings
     assert ConfigFolder.installed().nodes is not settings
 
@@ -79,3 +85,16 @@ def test_the_installed_folder_and_a_folder_named_otherwise_keep_their_own_file_n
     monkeypatch.setenv("COBOT_SAFETY_CONFIG", str(link))
     assert TwinFolder.installed().geometry.file == str(link / "cell.yaml")
     assert TwinFolder.shared(link).geometry.file == str(CONFIG / "cell.yaml")
+
+
+def test_an_edited_folder_replaces_what_was_kept_of_it(tmp_path, monkeypatch) -> None:
+    folder = tmp_path / "config"
+    shutil.copytree(CONFIG, folder)
+    nodes = folder / "nodes.yaml"
+    kept = []
+    for _ in range(3):  # each edit replaces the folder's one entry instead of adding one
+        edit(nodes, folder)
+        kept.append(ConfigFolder.shared(folder))
+    assert len({id(f) for f in kept}) == 3
+    assert sum(1 for _kind, root in folder_module._FOLDERS if root == folder.resolve()) == 1
+    assert sum(1 for root in folder_module._CONTENTS if root == folder.resolve()) == 1
