@@ -116,8 +116,11 @@ $(PROJECT_STAMP): $(DEPS_STAMP) setup.py package.xml requirements.txt resource/c
 	ln -sfn $(CURDIR)/config $(VENV)/share/cobot_safety/config
 	touch $@
 
+# The tests that use no DDS and no wall time first, on every core; then the system tests
+# (test/conftest.py marks them) one at a time, so that their bounds never measure the load.
 test: setup
-	$(VENV_PY) -m pytest test
+	$(VENV_PY) -m pytest -n auto --dist loadfile -m "not system" test
+	$(VENV_PY) -m pytest -m system test
 
 run: setup
 	$(VENV_PY) -m cobot_safety.run_graph --verify $(ARGS)

@@ -12,7 +12,25 @@ import pytest
 from cobot_safety.model.cell import Cell, load_cell
 
 REPO = Path(__file__).resolve().parents[1]
-HELPERS = Path(__file__).resolve().parent / "integration" / "helpers"
+TESTS = Path(__file__).resolve().parent
+HELPERS = TESTS / "integration" / "helpers"
+# Folders whose tests run graphs, processes or DDS, and judge them in wall time.
+SYSTEM_FOLDERS = frozenset({"integration", "campaign", "launch"})
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line("markers", "system: uses DDS, child processes or wall-time bounds; "
+                                       "`make test` runs these one at a time, after the others ran on every core")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Mark as ``system`` every test of a system folder and every test that leases a ROS domain
+    (the ros_* fixtures): a test that measures wall time or waits on DDS must not share the
+    cores with other tests, or its bounds measure the load."""
+    for item in items:
+        folder = item.path.relative_to(TESTS).parts[0] if item.path.is_relative_to(TESTS) else ""
+        if folder in SYSTEM_FOLDERS or any(name.startswith("ros_") for name in item.fixturenames):
+            item.add_marker(pytest.mark.system)
 
 
 @pytest.fixture(scope="session")
