@@ -43,6 +43,19 @@ DEVICE_DEPTH = 200
 DEVICE_QOS = QoSProfile(depth=DEVICE_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT,
                         durability=DurabilityPolicy.VOLATILE)
 
+# The UR driver's status topics (safety_mode, robot_mode, robot_program_running): reliable and
+# transient-local, published only on change.  A subscription asks for the same to get the mode in
+# force when it joins; the robot twin's UR face offers the same.
+UR_LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+# The safety mode in force (safety/mode_status) is published only when it changes, by the robot
+# twin and by the ur_adapter alike, so it is latched: a subscriber that matches after the last
+# change (discovery is not symmetric: a reader can see the writer before the writer sees the
+# reader) still gets the mode in force.  Publishers and subscribers of the topic use this one
+# profile; it is as deep as the lockstep's payload topics, so a slow reader loses no status.
+STATUS_QOS = QoSProfile(depth=DEVICE_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
 
 def offered_qos(publishers: Iterable[Any], depth: int) -> QoSProfile:
     """The profile that matches every publisher in ``publishers`` (rclpy TopicEndpointInfo), as

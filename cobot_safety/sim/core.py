@@ -90,7 +90,7 @@ class Publisher(Protocol):
 class Host(Protocol):
     """What a core may ask of the node that hosts it."""
 
-    def publisher(self, msg_type: Any, topic: str) -> Publisher: ...
+    def publisher(self, msg_type: Any, topic: str, qos: QoSProfile = PAYLOAD_QOS) -> Publisher: ...
 
     def subscription(self, msg_type: Any, topic: str, sort_key: Callable[[Any], Any] | None = None,
                      raw: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> str: ...
@@ -116,8 +116,9 @@ class NodeCore:
         self.host = host
 
     # ------------------------------------------------------------ asked of the host
-    def publisher(self, msg_type: Any, topic: str) -> Publisher:
-        return self.host.publisher(msg_type, topic)
+    def publisher(self, msg_type: Any, topic: str, qos: QoSProfile = PAYLOAD_QOS) -> Publisher:
+        """A publisher on ``topic``; ``qos``: STATUS_QOS for a status published only on change."""
+        return self.host.publisher(msg_type, topic, qos=qos)
 
     def subscription(self, msg_type: Any, topic: str, sort_key: Callable[[Any], Any] | None = None,
                      raw: bool = False, qos: QoSProfile = PAYLOAD_QOS) -> str:

@@ -74,8 +74,9 @@ class DirectHost(CrashGuard):
         self.timeline: list[tuple[int, float, float]] = []  # (step, monotonic start, end) of each phase run
 
     # ------------------------------------------------------------ the Host protocol
-    def publisher(self, msg_type: Any, topic: str) -> CountingPublisher:
-        pub = CountingPublisher(MemoryPublisher(self.bus, self.name, msg_type, self.bus.resolve(topic, self.name)))
+    def publisher(self, msg_type: Any, topic: str, qos: QoSProfile = PAYLOAD_QOS) -> CountingPublisher:
+        """In memory every message reaches every subscriber; ``qos`` is what the graph shows (the recorder's offer)."""
+        pub = CountingPublisher(MemoryPublisher(self.bus, self.name, msg_type, self.bus.resolve(topic, self.name), qos))
         self._counted[pub.topic] = pub
         return pub
 

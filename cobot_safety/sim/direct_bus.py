@@ -71,12 +71,12 @@ class MemoryPublisher:
     """What CountingPublisher wraps: an rclpy publisher's face (topic_name, msg_type, publish,
     get_subscription_count) over the bus."""
 
-    def __init__(self, bus: MemoryBus, node: str, msg_type: Any, topic: str) -> None:
+    def __init__(self, bus: MemoryBus, node: str, msg_type: Any, topic: str, qos: QoSProfile = PAYLOAD_QOS) -> None:
         self._bus = bus
         self._type = type_name(msg_type)
         self.msg_type = msg_type
         self.topic_name = topic
-        bus.advertise(node, topic, msg_type)
+        bus.advertise(node, topic, msg_type, qos)
 
     def publish(self, msg: Any) -> None:
         data = serialize_message(msg)
@@ -113,8 +113,8 @@ class MemoryBus:
                 return _absolute(target, node)
         return name
 
-    def advertise(self, node: str, topic: str, msg_type: Any) -> None:
-        self._publishers.setdefault(topic, []).append(MemoryEndpoint(node, type_name(msg_type)))
+    def advertise(self, node: str, topic: str, msg_type: Any, qos: QoSProfile = PAYLOAD_QOS) -> None:
+        self._publishers.setdefault(topic, []).append(MemoryEndpoint(node, type_name(msg_type), qos))
 
     def subscribe(self, subscription: BusSubscription) -> None:
         self._subscriptions.setdefault(subscription.topic, []).append(subscription)

@@ -60,8 +60,8 @@ class HostNode(CrashGuard, Node):
         self._buffers: dict[str, list[Any]] = {}
         self._gate = InputGate()
 
-    def publisher(self, msg_type: Any, topic: str) -> CountingPublisher:
-        pub = CountingPublisher(self.create_publisher(msg_type, topic, PAYLOAD_QOS))
+    def publisher(self, msg_type: Any, topic: str, qos: QoSProfile = PAYLOAD_QOS) -> CountingPublisher:
+        pub = CountingPublisher(self.create_publisher(msg_type, topic, qos))
         self._counted[pub.topic] = pub
         return pub
 

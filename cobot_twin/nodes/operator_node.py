@@ -19,6 +19,7 @@ from cobot_safety.encodings import NotificationChannel, NotificationSignal, Regi
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.model.expr import evaluate
 from cobot_safety.node_common import add_common, fill
+from cobot_safety.qos import STATUS_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
@@ -81,7 +82,7 @@ class OperatorNode(NodeCore):
         self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
         self.t_cell = self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS))
         self.t_bench = self.subscription(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS))
-        self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))
+        self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)
         self.first = True
         self.log: list[str] = []
 

@@ -22,7 +22,7 @@ from cobot_safety.encodings import Activity, Region
 from cobot_safety.interface.convert import model_initial
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
-from cobot_safety.qos import DEVICE_QOS
+from cobot_safety.qos import DEVICE_QOS, STATUS_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
@@ -54,7 +54,7 @@ class ProcessControllerNode(NodeCore):
         self.status = self.publisher(ProcessStatus, t(Device.PROCESS_STATUS))
         self.t_robot = self.subscription(ActivityStatus, t(Channel.ROBOT_STATUS))
         self.t_welder = self.subscription(ActivityStatus, t(Channel.WELDER_STATUS))
-        self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS))
+        self.t_mode = self.subscription(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)
         self.t_region = self.subscription(RegionEvent, t(Channel.ROBOT_REGION))
         self.t_parts = self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key)
         self.t_joints = self.subscription(JointState, t(Device.JOINT_STATES), qos=DEVICE_QOS)

@@ -18,6 +18,7 @@ import pytest
 from cobot_msgs.msg import DistanceMeasurement, LightGateTrigger, SafetyModeRequest
 
 from cobot_safety.encodings import SafetyMode
+from cobot_safety.qos import STATUS_QOS
 
 from .conftest import CONFIG
 
@@ -74,7 +75,10 @@ class Cell:
         self.String = String
         self.status: list[SafetyModeRequest] = []
         self.gate: list[LightGateTrigger] = []
-        self.status_sub = self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append, 50)
+        # latched as the adapter publishes it: the status sent before the adapter's writer matched this
+        # reader (discovery is not symmetric) still arrives
+        self.status_sub = self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append,
+                                                        STATUS_QOS)
         self.node.create_subscription(LightGateTrigger, "cell/light_barrier", self.gate.append, 50)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
