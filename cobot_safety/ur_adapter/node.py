@@ -18,7 +18,6 @@ from cobot_msgs.msg import (
     OperatorNotification,
     SafetyModeRequest,
 )
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Bool, Float64
 from ur_dashboard_msgs.msg import SafetyMode as UrSafetyMode
 from ur_msgs.msg import IOStates
@@ -27,17 +26,12 @@ from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.encodings import SafetyMode
 from cobot_safety.interface.topics import Channel
 from cobot_safety.node_common import fill
-from cobot_safety.qos import DEVICE_QOS
+from cobot_safety.qos import DEVICE_QOS, STATUS_QOS, UR_LATCHED_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.ur_adapter.actions import UrCommander
 from cobot_safety.ur_adapter.calls import DriverCalls, Outcome, describe
 from cobot_safety.ur_adapter.status import CurtainReader, StatusReader, scaling_fraction
 from cobot_safety.ur_adapter.wiring import load_ur_config
-
-# The driver's status topics are reliable and transient-local (latched, published on change):
-# a subscription must ask for the same to receive the mode in force when it joins.
-DRIVER_LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                                durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 class UrAdapterNode(NodeCore):
@@ -51,7 +45,7 @@ class UrAdapterNode(NodeCore):
         self.status = StatusReader()
         self.curtain = CurtainReader(config.wiring.light_curtain, config.timing.heartbeat, config.timing.io_states_timeout)
         t, d = setup.topic, config.driver
-        self.mode_status = self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS))
+        self.mode_status = self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)
         self.gate = self.publisher(LightGateTrigger, t(Channel.LIGHT_BARRIER))
         self.lamp_status = {OperatorNotification.CELL: self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
                             OperatorNotification.WORKBENCH: self.publisher(OperatorNotification,
@@ -62,8 +56,8 @@ class UrAdapterNode(NodeCore):
                         self.subscription(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_REQUEST))]
         self.t_io = self.subscription(IOStates, d.io_states, qos=DEVICE_QOS)
         self.t_scaling = self.subscription(Float64, d.speed_scaling, qos=DEVICE_QOS)
-        self.t_safety = self.subscription(UrSafetyMode, d.safety_mode, qos=DRIVER_LATCHED_QOS)
-        self.t_running = self.subscription(Bool, d.robot_program_running, qos=DRIVER_LATCHED_QOS)
+        self.t_safety = self.subscription(UrSafetyMode, d.safety_mode, qos=UR_LATCHED_QOS)
+        self.t_running = self.subscription(Bool, d.robot_program_running, qos=UR_LATCHED_QOS)
         self.calls = DriverCalls(host, d, config.timing.service_timeout)
         self.calls.wait_for_driver(config.timing.startup_wait)
         self.failures: list[str] = []
