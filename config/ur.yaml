@@ -20,6 +20,11 @@ driver:
   speed_scaling: speed_scaling_state_broadcaster/speed_scaling  # std_msgs/Float64, in percent
   pause: dashboard_client/pause                                 # std_srvs/Trigger
   play: dashboard_client/play                                   # std_srvs/Trigger
+  robot_mode: io_and_status_controller/robot_mode               # ur_dashboard_msgs/msg/RobotMode, latched
+  stop: dashboard_client/stop                                   # std_srvs/Trigger
+  unlock_protective_stop: dashboard_client/unlock_protective_stop  # std_srvs/Trigger
+  joint_trajectory: scaled_joint_trajectory_controller/joint_trajectory  # trajectory_msgs/msg/JointTrajectory
+  joint_states: joint_states                                    # sensor_msgs/msg/JointState (joint_state_broadcaster)
 
 timing:
   # set_io and set_speed_slider wait up to ~0.55 s for the robot's confirmation
@@ -28,6 +33,7 @@ timing:
   io_states_timeout: 0.5   # s: io_states silent this long: the light curtain's input is unknown
   heartbeat: 0.5           # s: the light curtain's state is published on change and this often
   rate: 50.0               # Hz: the adapter's turns (timeouts, heartbeats)
+  controller_watchdog: 0.5 # s: the safety controller's risk_state silent this long: the safeguard stop
 
 wiring:
   # digital outputs (set_io FUN_SET_DIGITAL_OUT, pins 0-17) and the state that acts

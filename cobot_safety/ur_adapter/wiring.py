@@ -34,6 +34,12 @@ class DriverNames:
     speed_scaling: str
     pause: str
     play: str
+    # the rest of the driver's interface that the cell uses: the robot twin's UR face serves it
+    robot_mode: str
+    stop: str
+    unlock_protective_stop: str
+    joint_trajectory: str
+    joint_states: str
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -43,6 +49,7 @@ class UrTiming:
     io_states_timeout: float
     heartbeat: float
     rate: float
+    controller_watchdog: float
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -96,6 +96,7 @@ class RobotState:
     heard_safety_at: float | None = None
     watchdog_tripped: bool = False
     separation: float | None = None
+    slider: float | None = None  # the UR face's speed slider: a cap on the scaling (None: the direct face)
     contacts: frozenset[str] = frozenset()
     humans: tuple[tuple[str, tuple[float, ...]], ...] = ()
 
@@ -108,6 +109,7 @@ class RobotInputs:
     mode: SafetyMode | None = None
     notifications: tuple[tuple[int, int], ...] = ()  # (channel, signal), in order
     separation: float | None = None  # the latest measured separation, if one came
+    slider: float | None = None  # the UR face's speed slider, every step (None: the direct face)
     heard_safety: bool = False
     humans: tuple[tuple[str, tuple[float, ...]], ...] = ()  # human id -> joint positions now
     workpieces: tuple[tuple[int, int], ...] = ()  # (place, action) reported by the other actors
@@ -158,6 +160,8 @@ class RobotTwin:
             s = _track_part(s, place, action)
         if u.separation is not None or s.separation is None:
             s = replace(s, separation=u.separation)
+        if u.slider is not None:
+            s = replace(s, slider=u.slider)
         if u.mode is not None and u.mode != s.mode:
             leaving_stop = self.modes.modes[s.mode].reset and not self.modes.modes[u.mode].reset
             s = replace(s, mode=u.mode, watchdog_tripped=False,
@@ -189,7 +193,8 @@ class RobotTwin:
         limits = self.modes.modes[s.mode]
         if not (limits.autonomous and limits.powered) or s.activity not in MOVING or s.time < s.moving_after:
             return 0.0
-        return speed_limit(self.modes, s.mode, s.separation)
+        limit = speed_limit(self.modes, s.mode, s.separation)
+        return limit if s.slider is None else min(limit, s.slider)
 
     def _move(self, s: RobotState, dt: float, before: dict, now: dict, out: RobotOutputs) -> RobotState:
         if dt <= 0:

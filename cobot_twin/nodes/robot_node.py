@@ -4,6 +4,10 @@ Publishes what a UR driver publishes (joint_states, speed scaling) and the
 robot's side of the controller's interface (activity, location, safety mode
 in force, the notification lamps it drives through its digital outputs),
 the part-present events of its gripper, and the ground-truth accidents.
+
+With ``--face ur`` the safety side is the UR driver's instead (robot_ur_face):
+the ur_adapter maps the safety controller onto it, and publishes the mode in
+force and the lamps; the robot's activity, location, parts and accidents stay.
 """
 
 from __future__ import annotations
@@ -29,15 +33,17 @@ from trajectory_msgs.msg import JointTrajectory
 from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
-from cobot_safety.qos import DEVICE_QOS
+from cobot_safety.qos import DEVICE_QOS, STATUS_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.seeding import node_rng
 from cobot_safety.sim.wire import from_time_msg, sender_key
+from cobot_safety.ur_adapter.wiring import load_ur_config
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.robot import RobotInputs, RobotOutputs, RobotTwin
 from cobot_twin.core.scene import Scene
+from cobot_twin.nodes.robot_ur_face import FACES, UrFaceEndpoints
 
 NOTIFY = {Channel.CELL_NOTIFICATION_REQUEST: NotificationChannel.CELL,
           Channel.WORKBENCH_NOTIFICATION_REQUEST: NotificationChannel.WORKBENCH}
@@ -58,29 +64,39 @@ class RobotNode(NodeCore):
         self.rng = node_rng(args.seed, self.get_name())
         self.joint_names = list(setup.geometry.robot.joints)
         t = setup.topic
+        ur = load_ur_config(setup.ur_file, setup.safety_modes_file) if args.face == "ur" else None
+        self.ur = UrFaceEndpoints(self, ur) if ur is not None else None
+        direct = self.ur is None  # the direct face: the safety controller's channels reach the robot itself
         self.pub = {
-            "joints": self.publisher(JointState, t(Device.JOINT_STATES)),
+            "joints": self.publisher(JointState, t(Device.JOINT_STATES) if ur is None else ur.driver.joint_states),
             "status": self.publisher(ActivityStatus, t(Channel.ROBOT_STATUS)),
-            "mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS)),
+            **({"mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)} if direct else {}),
             "region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION)),
-            "scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
-            "cell_lamp": self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
-            "bench_lamp": self.publisher(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS)),
+            **({"scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
+                "cell_lamp": self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
+                "bench_lamp": self.publisher(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS))}
+               if direct else {}),
             "parts": self.publisher(WorkpieceEvent, t(Device.WORKPIECES)),
             "accidents": self.publisher(AccidentEvent, t(Device.ACCIDENTS)),
         }
         self.topic_of = {
-            "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY)),
+            "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY) if direct else self.ur.trajectory_topic),
             "activity": self.subscription(RobotModeRequest, t(Channel.ROBOT_REQUEST), sort_key=sender_key),
-            "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=sender_key),
-            Channel.CELL_NOTIFICATION_REQUEST: self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_REQUEST)),
-            Channel.WORKBENCH_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
-                                                                       t(Channel.WORKBENCH_NOTIFICATION_REQUEST)),
-            "distance": self.subscription(DistanceMeasurement, t(Channel.DISTANCE)),
-            "risk": self.subscription(RiskState, t(Device.RISK_STATE)),
+        }
+        if direct:
+            self.topic_of.update({
+                "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=sender_key),
+                Channel.CELL_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
+                                                                     t(Channel.CELL_NOTIFICATION_REQUEST)),
+                Channel.WORKBENCH_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
+                                                                          t(Channel.WORKBENCH_NOTIFICATION_REQUEST)),
+                "distance": self.subscription(DistanceMeasurement, t(Channel.DISTANCE)),
+                "risk": self.subscription(RiskState, t(Device.RISK_STATE)),
+            })
+        self.topic_of.update({
             "humans": self.subscription(JointState, t(Device.HUMANS), sort_key=sender_key, qos=DEVICE_QOS),
             "parts": self.subscription(WorkpieceEvent, t(Device.WORKPIECES), sort_key=sender_key),
-        }
+        })
         self.first = True
 
     def live_timing(self) -> LiveTiming:
@@ -105,26 +121,32 @@ class RobotNode(NodeCore):
                 self.get_logger().warning(f"ignoring a trajectory without the joints {self.joint_names}")
         safety = [m for m in inbox.all(topic["activity"]) if m.requester == self.safety_requester]
         process = [m for m in inbox.all(topic["activity"]) if m.requester != self.safety_requester]
-        modes = inbox.all(topic["mode"])
-        notes = []
-        for key, channel in NOTIFY.items():
-            notes += [(int(channel), int(m.signal)) for m in inbox.all(topic[key])]
-        distance = inbox.latest(topic["distance"])
+        if self.ur is None:
+            modes = inbox.all(topic["mode"])
+            mode, slider = (SafetyMode(modes[-1].mode) if modes else None), None
+            notes = [(int(channel), int(m.signal)) for key, channel in NOTIFY.items() for m in inbox.all(topic[key])]
+            distance, heard = inbox.latest(topic["distance"]), bool(inbox.all(topic["risk"]))
+        else:  # the UR face: what the driver's calls made of the robot's safety inputs
+            mode, slider = self.ur.motion()
+            notes, distance, heard = [], None, False
         humans = {m.header.frame_id: tuple(m.position) for m in inbox.all(topic["humans"])}
         parts = tuple((m.place, m.action) for m in inbox.all(topic["parts"]) if m.actor_id != self.get_name())
         inputs = RobotInputs(
             goal=goal,
             safety_activity=Activity(safety[-1].requested_activity) if safety else None,
             process_activity=Activity(process[-1].requested_activity) if process else None,
-            mode=SafetyMode(modes[-1].mode) if modes else None,
+            mode=mode,
             notifications=tuple(notes),
             separation=float(distance.distance) if distance is not None else None,
-            heard_safety=bool(inbox.all(topic["risk"])),
+            slider=slider,
+            heard_safety=heard,
             humans=tuple(sorted(humans.items())),
             workpieces=parts,
         )
         self.state, out = self.core.step(self.state, inputs, step.dt_s, self.rng)
         self._publish(out)
+        if self.ur is not None:
+            self.ur.publish()
 
     def _publish(self, out: RobotOutputs) -> None:
         stamp, s, name = self.stamp(), self.state, self.get_name()
@@ -132,20 +154,16 @@ class RobotNode(NodeCore):
                                         velocity=list(out.velocity)))
         if self.first or out.activity is not None:
             self.pub["status"].publish(fill(ActivityStatus(), stamp, actor_id=name, activity=int(s.activity)))
-        if self.first or out.mode is not None:
+        direct = self.ur is None  # the direct face's mode in force, speed scaling and lamps (the UR face's: the adapter's)
+        if direct and (self.first or out.mode is not None):
             self.pub["mode"].publish(fill(SafetyModeRequest(), stamp, mode=int(s.mode), requester=name,
                                           reason="watchdog: the safety controller is silent" if s.watchdog_tripped else ""))
         if out.region_left is not None:
             self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region_left), entered=False))
         if out.region is not None:
             self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region[0]), entered=True))
-        if self.first or out.scaling is not None:
-            self.pub["scaling"].publish(Float64(data=float(round(s.scaling, 3))))
-        lamps = dict(s.lamps)
-        for channel, key in ((NotificationChannel.CELL, "cell_lamp"), (NotificationChannel.WORKBENCH, "bench_lamp")):
-            if self.first or any(c == channel for c, _ in out.lamps):
-                self.pub[key].publish(fill(OperatorNotification(), stamp, channel=int(channel), signal=int(lamps[channel]),
-                                           requester=name))
+        if direct:
+            self._publish_scaling_and_lamps(out, stamp)
         for place, action in out.workpieces:
             self.pub["parts"].publish(fill(WorkpieceEvent(), stamp, actor_id=name, place=int(place), action=int(action)))
         for a in out.accidents:
@@ -156,6 +174,16 @@ class RobotNode(NodeCore):
                             f"in {a.mode.name}"))
         self.first = False
 
+    def _publish_scaling_and_lamps(self, out: RobotOutputs, stamp: Any) -> None:
+        s, name = self.state, self.get_name()
+        if self.first or out.scaling is not None:
+            self.pub["scaling"].publish(Float64(data=float(round(s.scaling, 3))))
+        lamps = dict(s.lamps)
+        for channel, key in ((NotificationChannel.CELL, "cell_lamp"), (NotificationChannel.WORKBENCH, "bench_lamp")):
+            if self.first or any(c == channel for c, _ in out.lamps):
+                self.pub[key].publish(fill(OperatorNotification(), stamp, channel=int(channel), signal=int(lamps[channel]),
+                                           requester=name))
+
     def factor_of(self, accident: Any) -> str:
         """The factor a contact belongs to: at the bench HRW, elsewhere in the cell HS (config/cell.yaml)."""
         factors = self.setup.geometry.accident_factors
@@ -164,7 +192,8 @@ class RobotNode(NodeCore):
 
     def summary(self) -> dict[str, Any]:
         return {"mode": self.state.mode.name, "scaling": self.state.scaling,
-                "watchdog_tripped": self.state.watchdog_tripped, "q": list(self.state.q)}
+                "watchdog_tripped": self.state.watchdog_tripped, "q": list(self.state.q),
+                **(self.ur.summary() if self.ur is not None else {})}
 
 
 NODE = RobotNode
@@ -174,6 +203,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
     parser.add_argument("--safety-requester", default=SAFETY_CONTROLLER,
                         help="node name of the safety controller, whose requests win over the process controller's")
+    parser.add_argument("--face", choices=FACES, default="direct",
+                        help="direct: the cell's robot/* and safety channels (default); ur: the UR driver's topics "
+                             "and services (config/ur.yaml), for the ur_adapter")
     return parser
 
 
