@@ -2,8 +2,8 @@
 
 The twin runs in steps of fixed simulated time.  Each step has phases, in the
 order the world works: the people move, then the machines, then the sensors
-sample, the perception classifies, the controllers decide and the recorder
-writes.  A member node belongs to one phase.  The clock starts a phase only
+sample, the perception classifies, the controllers decide, the adapters turn
+their decisions into the devices' calls, and the recorder writes.  A member node belongs to one phase.  The clock starts a phase only
 when every member of the previous one has acknowledged it, and it tells the
 members of the phase how many messages members have published so far on
 every topic.  A member runs its phase only once it has received that many on
@@ -12,7 +12,8 @@ later phase of the same step, nothing is ever lost or late, and the order of
 events does not depend on how fast DDS delivers: a run is reproducible.
 
 Commands decided in the control phase of step k act in step k+1: the
-machines take them up then.  Nodes that are not members (a real device, a
+machines take them up then (an adapter's calls, made in the actuate phase of
+step k, too).  Nodes that are not members (a real device, a
 tool) publish whenever they like; members take their messages at their next
 phase.
 """
@@ -31,7 +32,8 @@ class Phase(IntEnum):
     SENSORS = 2
     PERCEPTION = 3
     CONTROL = 4
-    RECORD = 5
+    ACTUATE = 5  # adapters that turn the controllers' commands into a device's calls (ur_adapter)
+    RECORD = 6
 
 
 CONTROL_TOPIC = "/twin/control"  # clock -> members: MATCH and STOP

@@ -121,9 +121,14 @@ class UrCommander:
     def failed(self, action: Action, why: str) -> list[Action]:
         """A call failed or timed out: the safeguard stop (if that call was the safeguard stop
         itself, it is sent again: the adapter has no other way to stop the robot)."""
-        self.tripped = why
         if isinstance(action, SetOutput) and action.purpose == "safeguard_stop":
             self._sent = None
+        return self.trip(why)
+
+    def trip(self, why: str) -> list[Action]:
+        """The safeguard stop for ``why`` (a failed call, the safety controller silent), until the
+        next mode request."""
+        self.tripped = why
         return self._apply()
 
     def lamp(self, workbench: bool, lit: bool) -> SetOutput:

@@ -4,18 +4,28 @@ In: safety/mode_request (the safety controller), cell/distance (ssmon), the two 
 requests, and the driver's io_states, safety_mode, speed_scaling and robot_program_running.
 Out: the driver's set_speed_slider, set_io (safeguard stop, reduced mode, lamps) and the
 dashboard's pause/play; safety/mode_status, cell/light_barrier and the notification statuses.
-Names and wiring: config/ur.yaml.  It runs live only (``--live``), beside the real driver.
+Names and wiring: config/ur.yaml.  Live (``--live``) beside the real driver, or a member of
+the lockstep run in its actuate phase beside the robot twin's UR face (run_graph --robot ur), so
+that its calls act in the next step, as the controller's commands do with the direct face.
+
+The robot has no watchdog over ROS: the adapter is it.  The safety controller's risk_state (its
+heartbeat) silent for timing.controller_watchdog trips the safeguard stop until the next mode
+request.  ``--without-light-curtain``: the light curtain reaches the controller on its own channel
+(the twin's light barrier), not through the robot's input, so the adapter does not publish it.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 from typing import Any
 
 from cobot_msgs.msg import (
     DistanceMeasurement,
     LightGateTrigger,
     OperatorNotification,
+    RiskState,
     SafetyModeRequest,
 )
 from std_msgs.msg import Bool, Float64
@@ -24,18 +34,24 @@ from ur_msgs.msg import IOStates
 
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.encodings import SafetyMode
-from cobot_safety.interface.topics import Channel
-from cobot_safety.node_common import fill
+from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.node_common import add_common, fill
 from cobot_safety.qos import DEVICE_QOS, STATUS_QOS, UR_LATCHED_QOS
 from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.protocol import Phase
 from cobot_safety.ur_adapter.actions import UrCommander
-from cobot_safety.ur_adapter.calls import DriverCalls, Outcome, describe
+from cobot_safety.ur_adapter.calls import DriverCalls, DriverMissing, Outcome, describe
 from cobot_safety.ur_adapter.status import CurtainReader, StatusReader, scaling_fraction
 from cobot_safety.ur_adapter.wiring import load_ur_config
+
+EXIT_DRIVER_MISSING = 3
+SILENT_CONTROLLER = "the safety controller is silent"
 
 
 class UrAdapterNode(NodeCore):
     default_name = "ur_adapter"
+    phase = Phase.ACTUATE
 
     def __init__(self, args: argparse.Namespace, host: Any) -> None:
         super().__init__(host)
@@ -46,12 +62,14 @@ class UrAdapterNode(NodeCore):
         self.curtain = CurtainReader(config.wiring.light_curtain, config.timing.heartbeat, config.timing.io_states_timeout)
         t, d = setup.topic, config.driver
         self.mode_status = self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)
-        self.gate = self.publisher(LightGateTrigger, t(Channel.LIGHT_BARRIER))
+        self.gate = None if args.without_light_curtain else self.publisher(LightGateTrigger, t(Channel.LIGHT_BARRIER))
         self.lamp_status = {OperatorNotification.CELL: self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
                             OperatorNotification.WORKBENCH: self.publisher(OperatorNotification,
                                                                            t(Channel.WORKBENCH_NOTIFICATION_STATUS))}
         self.t_request = self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST))
         self.t_distance = self.subscription(DistanceMeasurement, t(Channel.DISTANCE))
+        self.t_risk = self.subscription(RiskState, t(Device.RISK_STATE))
+        self.heard_controller: float | None = None  # the watchdog is armed by the first heartbeat
         self.t_lamps = [self.subscription(OperatorNotification, t(Channel.CELL_NOTIFICATION_REQUEST)),
                         self.subscription(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_REQUEST))]
         self.t_io = self.subscription(IOStates, d.io_states, qos=DEVICE_QOS)
@@ -75,12 +93,15 @@ class UrAdapterNode(NodeCore):
             self._arrived(topic, msg, now)
         for outcome in self.calls.poll(now):
             self._settled(outcome, now)
+        self._watch_controller(now)
         if step.heartbeat:
             self._heartbeat(now)
         self._report()
 
     def _arrived(self, topic: str, msg: Any, now: float) -> None:
-        if topic == self.t_request:
+        if topic == self.t_risk:
+            self.heard_controller = now
+        elif topic == self.t_request:
             self.calls.submit(self.commander.request(SafetyMode(msg.mode)), now)
         elif topic == self.t_distance:
             self.calls.submit(self.commander.distance(float(msg.distance)), now)
@@ -93,7 +114,7 @@ class UrAdapterNode(NodeCore):
             if self.curtain.missing_pin:
                 self.get_logger().error(f"io_states has no digital input {self.curtain.pin.pin} (the light "
                                         f"curtain's, {self.config.file})", once=True)
-            if broken is not None:
+            if broken is not None and self.gate is not None:
                 self._publish_gate(broken)
             self._io_silent_told = False
         elif topic == self.t_scaling:
@@ -111,9 +132,17 @@ class UrAdapterNode(NodeCore):
         self.get_logger().error(f"{why}; answering with the safeguard stop")
         self.calls.submit(self.commander.failed(outcome.action, why), now)
 
+    def _watch_controller(self, now: float) -> None:
+        silent = self.heard_controller is not None and now - self.heard_controller > self.config.timing.controller_watchdog
+        if silent and self.commander.tripped != SILENT_CONTROLLER:
+            self.failures.append(SILENT_CONTROLLER)
+            self.get_logger().error(f"{self.t_risk} silent for more than {self.config.timing.controller_watchdog:g} s "
+                                    "(the safety controller's heartbeat): the safeguard stop")
+            self.calls.submit(self.commander.trip(SILENT_CONTROLLER), now)
+
     def _heartbeat(self, now: float) -> None:
         beat = self.curtain.tick(now)
-        if beat is not None:
+        if beat is not None and self.gate is not None:
             self._publish_gate(beat)
         if self.curtain.last_io is not None and self.curtain.stale(now) and not self._io_silent_told:
             self._io_silent_told = True
@@ -139,3 +168,28 @@ class UrAdapterNode(NodeCore):
     def summary(self) -> dict[str, Any]:
         return {"calls": [describe(a) for a in self.calls.sent], "failures": self.failures,
                 "speed_scaling": self.status.scaling}
+
+
+NODE = UrAdapterNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description="the safety controller's channels onto the UR driver"))
+    parser.add_argument("--ur-config", type=Path, default=None, help="the wiring file (default: the folder's ur.yaml)")
+    parser.add_argument("--without-light-curtain", action="store_true",
+                        help="the light curtain reaches the safety controller on its own channel, not through the "
+                             "robot's digital input: publish no LightGateTrigger")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m cobot_safety.ur_adapter``; a driver service missing at start exits 3, naming it."""
+    try:
+        return hosted_process(build_parser(), UrAdapterNode, argv)
+    except DriverMissing as exc:
+        print(f"ur_adapter: error: {exc}", file=sys.stderr)
+        return EXIT_DRIVER_MISSING
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

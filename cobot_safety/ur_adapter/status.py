@@ -57,7 +57,8 @@ class StatusReader:
             return ModeStatus(SafetyMode.PFLIM, reason)
         moving = bool(self.running) and (self.scaling is None or self.scaling > 0)
         if not moving:
-            held = requested if requested in (SafetyMode.SRMST, SafetyMode.HGUID) else SafetyMode.SRMST
+            # ssmon stands still by itself at a small separation: still ssmon in force
+            held = requested if requested in (SafetyMode.SRMST, SafetyMode.HGUID, SafetyMode.SSMON) else SafetyMode.SRMST
             return ModeStatus(held, reason)
         return ModeStatus(SafetyMode.SSMON if requested == SafetyMode.SSMON else SafetyMode.NORMAL, reason)
 
