@@ -48,6 +48,7 @@ from cobot_safety.run.graph import GraphOptions, Node, build
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import Engine, RunPlan
 from cobot_safety.run.summary import RunSummary, summarise
+from cobot_safety.run.ur_robot import ROBOTS, ur_remaps
 from cobot_twin.core.config.folder import TwinFolder
 from cobot_twin.core.scenario import load_scenario, scenario_path
 
@@ -77,6 +78,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
     p.add_argument("--snapshots", type=Path, default=None, help="a PNG of the cell at every change of risk phase")
     p.add_argument("--without", action="append", default=[], metavar="NODE", help="leave a node out (a real device replaces it)")
+    p.add_argument("--robot", choices=ROBOTS, default="direct",
+                   help="direct: the robot twin's robot/* face (default); ur: its UR driver face, with the ur_adapter")
     p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO", help="remap a topic for every node")
     p.add_argument("--domain-id", type=int, default=None, help="put the graph on this ROS_DOMAIN_ID")
     p.add_argument("--member", action="append", default=[], metavar="NODE",
@@ -126,14 +129,16 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         snapshots=args.snapshots, without=list(args.without),
         silence={f.node: f.at for f in faults if f.kind is FaultKind.SILENCE}, meta=meta,
         process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
-    recorded = topics.remapped(args.remap)  # the names the bag holds
+    remaps = [*args.remap, *(ur_remaps(folder) if args.robot == "ur" else [])]
+    graph.robot = args.robot
+    recorded = topics.remapped(remaps)  # the names the bag holds
     checker = None
     if args.verify or args.props:
         from cobot_safety.verify.run import verify_plan
 
         checker = verify_plan(args.props, recorded)
     return RunPlan(graph, recorded, scenario.name, faults, checker, engine=engine(args),
-                   remaps=tuple(args.remap),
+                   remaps=tuple(remaps),
                    discovery_timeout_s=DISCOVERY_TIMEOUT_S if args.discovery_timeout is None else args.discovery_timeout,
                    stamp_skew_limit=folder.nodes.recording.stamp_skew_limit)
 
@@ -233,7 +238,8 @@ def _refused_direct(args: argparse.Namespace) -> str | None:
     pointless = [("--live", args.live, "a live run is a deployment's shape; run it over DDS"),
                  ("--domain-id", args.domain_id is not None, "a direct run uses no ROS domain"),
                  ("--member", args.member, "a node outside this process cannot join a run in memory"),
-                 ("--discovery-timeout", args.discovery_timeout is not None, "nothing is discovered in memory")]
+                 ("--discovery-timeout", args.discovery_timeout is not None, "nothing is discovered in memory"),
+                 ("--robot ur", args.robot == "ur", "the UR face serves ROS services, which need DDS")]
     for flag, given, why in pointless:
         if given:
             return f"{flag}: expected no {flag} with --engine direct ({why})"

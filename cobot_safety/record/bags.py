@@ -1,7 +1,8 @@
 """rosbag2 files with rosbags: the type store that knows the cell's messages, and bag metadata keys.
 
-The standard messages come from rosbags' Jazzy store; cobot_msgs are read
-from the .msg files that the build installed (share/cobot_msgs/msg), so a
+The standard messages come from rosbags' Jazzy store; cobot_msgs, and the UR
+driver's ur_msgs and ur_dashboard_msgs (run_graph --robot ur records them), are
+read from the .msg files that the build installed (share/<package>/msg), so a
 bag written here carries the same definitions and type hashes as rosidl's.
 """
 
@@ -24,10 +25,13 @@ META_STEP = "cobot_safety.step"
 META_COMMAND = "cobot_safety.command"
 
 
-def msg_folders() -> list[Path]:
-    """Where installed cobot_msgs .msg files are: every prefix of AMENT_PREFIX_PATH, and this one."""
+MSG_PACKAGES = ("cobot_msgs", "ur_msgs", "ur_dashboard_msgs")  # the interface packages msg_defs/ builds
+
+
+def msg_folders(package: str = "cobot_msgs") -> list[Path]:
+    """Where a package's installed .msg files are: every prefix of AMENT_PREFIX_PATH, and this one."""
     prefixes = [p for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p] + [sys.prefix]
-    return [Path(p) / "share" / "cobot_msgs" / "msg" for p in dict.fromkeys(prefixes)]
+    return [Path(p) / "share" / package / "msg" for p in dict.fromkeys(prefixes)]
 
 
 @lru_cache(maxsize=1)
@@ -35,13 +39,14 @@ def typestore() -> Any:
     from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
     store = get_typestore(Stores.ROS2_JAZZY)
-    folder = next((f for f in msg_folders() if f.is_dir()), None)
-    if folder is None:
-        raise FileNotFoundError("expected the cobot_msgs .msg files in one of "
-                                + ", ".join(map(str, msg_folders())) + "; found none (run make setup)")
     types: dict[str, Any] = {}
-    for path in sorted(folder.glob("*.msg")):
-        types.update(get_types_from_msg(path.read_text(), f"cobot_msgs/msg/{path.stem}"))
+    for package in MSG_PACKAGES:
+        folder = next((f for f in msg_folders(package) if f.is_dir()), None)
+        if folder is None:
+            raise FileNotFoundError(f"expected the {package} .msg files in one of "
+                                    + ", ".join(map(str, msg_folders(package))) + "; found none (run make setup)")
+        for path in sorted(folder.glob("*.msg")):
+            types.update(get_types_from_msg(path.read_text(), f"{package}/msg/{path.stem}"))
     store.register(types)
     return store
 

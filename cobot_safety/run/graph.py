@@ -12,6 +12,7 @@ from pathlib import Path
 
 from cobot_safety.controller.provenance import ALLOW_FLAG
 from cobot_safety.node_common import SAFETY_CONTROLLER
+from cobot_safety.run.ur_robot import UR_ADAPTER, UR_ADAPTER_ARGS, UR_ADAPTER_MODULE, UR_FACE_ARGS
 from cobot_safety.sim.hosting import LED_FLAG, LIVE_FLAG
 
 CLOCK = "clock"
@@ -62,21 +63,23 @@ class GraphOptions:
     outside_members: list[str] = field(default_factory=list)  # nodes started elsewhere that join the lockstep run
     allow_model_mismatch: bool = False  # the controller runs a table synthesised from other model files
     live: bool = False  # every node live on the ROS clock; the clock node only leads the start and the end
+    robot: str = "direct"  # the robot twin's face: direct (robot/*), or ur (the UR driver's, with the ur_adapter)
 
 
 def operator_node_name(person: str) -> str:
     return person
 
 
-def all_names(operators: list[str]) -> list[str]:
-    return [operator_node_name(p) for p in operators] + list(NODES)
+def all_names(operators: list[str], robot: str = "direct") -> list[str]:
+    return [operator_node_name(p) for p in operators] + list(NODES) + ([UR_ADAPTER] if robot == "ur" else [])
 
 
 def build(opts: GraphOptions, summaries: Path) -> list[Node]:
     """The nodes to run, the clock first; each writes its summary into ``summaries``."""
-    unknown = sorted(set(opts.without) - set(all_names(opts.operators)))
+    names = all_names(opts.operators, opts.robot)
+    unknown = sorted(set(opts.without) - set(names))
     if unknown:
-        raise ValueError(f"--without: expected nodes of the graph ({', '.join(all_names(opts.operators))}), "
+        raise ValueError(f"--without: expected nodes of the graph ({', '.join(names)}), "
                          f"found {', '.join(unknown)}")
     common = ["--seed", str(opts.seed)] + (["--config", str(opts.config)] if opts.config else [])
     nodes: list[Node] = []
@@ -100,7 +103,11 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
             args += [x for k, v in sorted(opts.meta.items()) for x in ("--meta", f"{k}={v}")]
             if opts.snapshots is not None:
                 args += ["--snapshots", str(opts.snapshots)]
+        if name == "robot" and opts.robot == "ur":
+            args += UR_FACE_ARGS
         nodes.append(Node(name, module, tuple(args)))
+        if name == "robot" and opts.robot == "ur":  # after the robot: it waits for the face's services
+            nodes.append(Node(UR_ADAPTER, UR_ADAPTER_MODULE, (*common, *UR_ADAPTER_ARGS)))
     nodes = [n for n in nodes if n.name not in opts.without]
     members = [n.name for n in nodes] + list(opts.outside_members)
     clock_args = ["--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",
