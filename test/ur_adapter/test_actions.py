@@ -110,6 +110,14 @@ def test_a_failed_call_trips_the_safeguard_stop_until_the_next_request(ur_config
     assert c.tripped is None
 
 
+def test_a_silent_controller_trips_the_safeguard_stop_until_its_next_request(ur_config):
+    c = UrCommander(ur_config)
+    c.request(SafetyMode.SSMON)
+    assert c.trip("the safety controller is silent") == [STOP]
+    assert c.trip("the safety controller is silent") == []  # already stopped
+    assert c.request(SafetyMode.NORMAL)[0] == RELEASED
+
+
 def test_a_failed_safeguard_stop_is_sent_again(ur_config):
     c = UrCommander(ur_config)
     c.request(SafetyMode.STOPPED)

@@ -35,6 +35,7 @@ def test_every_stop_of_the_robot_is_stopped(ur_mode):
     (SafetyMode.NORMAL, 0.0, True, SafetyMode.SRMST),  # paused: scaling 0
     (SafetyMode.NORMAL, 1.0, False, SafetyMode.SRMST),
     (SafetyMode.HGUID, 0.0, True, SafetyMode.HGUID),
+    (SafetyMode.SSMON, 0.0, True, SafetyMode.SSMON),  # ssmon's own standstill at a small separation
     (None, None, True, SafetyMode.NORMAL),
 ])
 def test_the_mode_in_force_in_the_robots_normal_mode(requested, scaling, running, expected):
