@@ -34,6 +34,8 @@ timing:
   heartbeat: 0.5           # s: the light curtain's state is published on change and this often
   rate: 50.0               # Hz: the adapter's turns (timeouts, heartbeats)
   controller_watchdog: 0.5 # s: the safety controller's risk_state silent this long: the safeguard stop
+  driver_rate: 125.0       # Hz: the robot's controller cycle, io_states every cycle (UR10; e-Series: 500);
+                           # the robot twin's UR face runs live at this rate
 
 wiring:
   # digital outputs (set_io FUN_SET_DIGITAL_OUT, pins 0-17) and the state that acts

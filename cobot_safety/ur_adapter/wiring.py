@@ -50,6 +50,7 @@ class UrTiming:
     heartbeat: float
     rate: float
     controller_watchdog: float
+    driver_rate: float
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -100,7 +100,9 @@ class RobotNode(NodeCore):
         self.first = True
 
     def live_timing(self) -> LiveTiming:
-        return LiveTiming(rate_hz=self.live_rate(self.setup.twin.live_rates["robot"]))
+        # the UR face at the driver's controller cycle (io_states every cycle), the direct face at the twin's rate
+        default = self.ur.rate_hz if self.ur is not None else self.setup.twin.live_rates["robot"]
+        return LiveTiming(rate_hz=self.live_rate(default))
 
     def on_destroy(self) -> None:
         """Its pybullet connection goes with the node: a campaign's warm worker builds graph after graph."""

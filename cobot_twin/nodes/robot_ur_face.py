@@ -9,7 +9,8 @@ change the face's state when they are served, and the robot's turn reads it.  Qo
 that program_running false is not published until it has first been true.
 
 io_states and speed_scaling go out once per turn of the robot: every lockstep step, or every
-tick of its live timer (the driver publishes them every controller cycle, 125 Hz on a UR10).
+tick of its live timer, which runs at the driver's controller cycle (timing.driver_rate: 125 Hz
+on a UR10, whose driver publishes io_states every cycle).
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ class UrFaceEndpoints:
         self.robot_mode = node.publisher(RobotMode, d.robot_mode, qos=UR_LATCHED_QOS)
         self.running = node.publisher(Bool, d.robot_program_running, qos=UR_LATCHED_QOS)
         self.trajectory_topic = d.joint_trajectory
+        self.rate_hz = config.timing.driver_rate
         self.calls: list[str] = []  # every call served, in order (the summary's)
         host = node.host
         self.services = [
