@@ -12,13 +12,18 @@ nothing is leased here.  A policy table synthesised from other model files
 than the loaded ones is refused (exit 2, both hashes named), as in run_graph,
 unless ``--allow-model-mismatch``, which the bag's metadata records.
 
+With ``--robot ur`` the ur_adapter starts too (before the recorder), against whatever UR driver
+(ur_robot_driver) is on the domain: it maps the controller's safety modes onto the driver's
+services and wiring (config/ur.yaml).  A driver service that is not there within the file's
+startup_wait is an error naming it (exit 3), with no bag written.
+
 The process controller is not offered: it is one of the twin's nodes
 (cobot_twin), and this module imports neither the twin nor pybullet, so that a
 cell's computer needs neither.  A cell's own process control drives the devices.
 
 Exit status: 0 stopped by a signal, the bag complete; 2 bad input (a missing or
 unreadable table, a table of another model, a bad --interface or --remap, a bag
-path that exists), with nothing written.
+path that exists), with nothing written; 3 (--robot ur) the UR driver missing.
 """
 
 from __future__ import annotations
@@ -45,6 +50,8 @@ from cobot_safety.record import snooper as snooper_node
 from cobot_safety.record.stamps import stamp_skew
 from cobot_safety.sim.hosting import LIVE_FLAG, add_host_options, make_hosted
 from cobot_safety.sim.spin import StopFlag, spin
+from cobot_safety.ur_adapter import node as ur_adapter_node
+from cobot_safety.ur_adapter.calls import DriverMissing
 
 EXIT_USAGE = 2
 # a table that cannot be read (TableError), a missing configuration (ConfigNotFound), a bad file
@@ -53,8 +60,9 @@ PROG = "python -m cobot_safety.deploy"
 ROS_ARGS = "--ros-args"
 
 # The deployed nodes, in the order they start: the recorder last, so that nothing fails after
-# its bag exists.
+# its bag exists (the UR adapter, with --robot ur, before it: it may find no driver).
 DEPLOYED = (controller_node, classifier_node, snooper_node)
+WITH_UR = (controller_node, classifier_node, ur_adapter_node, snooper_node)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -69,6 +77,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO", help="remap a topic for every node")
     p.add_argument("--bag", type=Path, default=None, help="the bag to write (default runs/cell-<time>; must not exist)")
     p.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
+    p.add_argument("--robot", choices=("none", "ur"), default="none",
+                   help="ur: start the ur_adapter too, against the UR driver on the domain (config/ur.yaml)")
     return p
 
 
@@ -85,6 +95,7 @@ class Deployment:
     meta: dict[str, str] = field(default_factory=dict)  # the bag's custom data
     topics: dict[str, str] = field(default_factory=dict)  # interface key -> topic, as the nodes see it
     stamp_skew_limit: float = 1.0  # config/nodes.yaml recording.stamp_skew_limit: stamps further off are reported
+    robot: str = "none"  # ur: the ur_adapter starts too
 
 
 def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
@@ -112,7 +123,7 @@ def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
         meta[bags.META_MODEL_MISMATCH] = message
     return Deployment(args.controller, args.config, bag, args.storage, tuple(args.remap),
                       bool(mismatches), meta, {key: t.name for key, t in topics.topics.items()},
-                      folder.nodes.recording.stamp_skew_limit)
+                      folder.nodes.recording.stamp_skew_limit, args.robot)
 
 
 def node_args(deployment: Deployment) -> dict[str, list[str]]:
@@ -124,7 +135,7 @@ def node_args(deployment: Deployment) -> dict[str, list[str]]:
     snooper = ["--bag", str(deployment.bag), "--storage", deployment.storage, *config]
     snooper += [x for k, v in sorted(deployment.meta.items()) for x in ("--meta", f"{k}={v}")]
     return {controller_node.__name__: [*controller, LIVE_FLAG], classifier_node.__name__: [*config, LIVE_FLAG],
-            snooper_node.__name__: [*snooper, LIVE_FLAG]}
+            ur_adapter_node.__name__: [*config, LIVE_FLAG], snooper_node.__name__: [*snooper, LIVE_FLAG]}
 
 
 def start(deployment: Deployment) -> list[Any]:
@@ -133,7 +144,7 @@ def start(deployment: Deployment) -> list[Any]:
     made: list[Any] = []
     arguments = node_args(deployment)
     try:
-        for module in DEPLOYED:
+        for module in WITH_UR if deployment.robot == "ur" else DEPLOYED:
             args = add_host_options(module.build_parser()).parse_args(arguments[module.__name__])
             made.append(make_hosted(module.NODE, args))
     except BaseException:
@@ -222,6 +233,9 @@ def run(deployment: Deployment, ros_args: list[str]) -> int:
         except BAD_INPUT as exc:
             print(f"deploy: error: {exc}", file=sys.stderr)
             return EXIT_USAGE
+        except DriverMissing as exc:
+            print(f"deploy: error: {exc}", file=sys.stderr)
+            return ur_adapter_node.EXIT_DRIVER_MISSING
         announce(deployment, hosts)
         try:
             spin(hosts, signals)

@@ -40,15 +40,15 @@ def wait_until(condition: Callable[[], Any], what: str, timeout_s: float = WAIT_
 
 
 class Lines:
-    """A child's stdout, line by line, as it comes."""
+    """A child's stdout (or stderr), line by line, as it comes."""
 
-    def __init__(self, process: subprocess.Popen) -> None:
+    def __init__(self, process: subprocess.Popen, stream: str = "stdout") -> None:
         self.lines: list[str] = []
-        self.thread = threading.Thread(target=self._read, args=(process,), daemon=True)
+        self.thread = threading.Thread(target=self._read, args=(getattr(process, stream),), daemon=True)
         self.thread.start()
 
-    def _read(self, process: subprocess.Popen) -> None:
-        for line in process.stdout:
+    def _read(self, stream: Any) -> None:
+        for line in stream:
             self.lines.append(line.strip())
 
     def events(self) -> list[dict[str, Any]]:
