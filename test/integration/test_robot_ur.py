@@ -8,15 +8,12 @@ import json
 
 import pytest
 from twin_run import messages, run_graph
-
-from cobot_safety.encodings import SafetyMode
+from ur_checks import safeguard_stop_problems
 
 FACTORS = ("HC", "HRW", "HS")
 UR_TOPICS = ("/io_and_status_controller/io_states", "/io_and_status_controller/safety_mode",
              "/io_and_status_controller/robot_program_running", "/speed_scaling_state_broadcaster/speed_scaling",
              "/scaled_joint_trajectory_controller/joint_trajectory")
-SAFEGUARD_PIN = 0  # config/ur.yaml: active low
-SAFEGUARD_STOP = 5  # ur_dashboard_msgs/SafetyMode
 
 
 @pytest.fixture(scope="module")
@@ -63,15 +60,7 @@ def test_a_killed_controller_stops_the_robot_through_the_safeguard_input(tmp_pat
     assert done.returncode == 0, done.stderr[-3000:]
     at = s["killed"]["safety_controller"]
     assert s["accidents"] == [] and s["lost"] == {}
-    outputs = [(t, m.digital_out_states[SAFEGUARD_PIN].state)
-               for _, t, m in messages(bag, "/io_and_status_controller/io_states")]
-    low = [t for t, state in outputs if t > at and state is False]
-    assert low and low[0] <= at + 1.0 and all(state is False for t, state in outputs if t >= low[0])
-    ur_modes = messages(bag, "/io_and_status_controller/safety_mode")
-    assert ur_modes[-1][2].mode == SAFEGUARD_STOP and at < ur_modes[-1][1] <= at + 1.0
-    assert SafetyMode(messages(bag, "/safety/mode_status")[-1][2].mode) == SafetyMode.STOPPED
-    joints = messages(bag, "/joint_states")
-    assert all(abs(v) < 1e-9 for _, t, m in joints if t > at + 2.0 for v in m.velocity)
+    assert safeguard_stop_problems(bag, at) == []
 
 
 def test_the_ur_face_needs_dds() -> None:
