@@ -25,6 +25,7 @@ driver:
   unlock_protective_stop: dashboard_client/unlock_protective_stop  # std_srvs/Trigger
   joint_trajectory: scaled_joint_trajectory_controller/joint_trajectory  # trajectory_msgs/msg/JointTrajectory
   joint_states: joint_states                                    # sensor_msgs/msg/JointState (joint_state_broadcaster)
+  tcp_pose: tcp_pose_broadcaster/pose                           # geometry_msgs/msg/PoseStamped, in the base frame
 
 timing:
   # set_io and set_speed_slider wait up to ~0.55 s for the robot's confirmation
@@ -49,3 +50,9 @@ wiring:
 # ssmon: the slider follows the separation rule of safety-modes.yaml (section separation)
 ssmon_slider_step: 0.05    # the slider moves in steps of this (each call takes up to ~0.55 s)
 pflim_slider: 0.3         # pflim: reduced mode on and this slider (safety-modes.yaml: pflim speed_limit)
+
+# The robot's location (RegionEvent on robot/region): the region of config/cell.yaml (robot.regions,
+# with robot.base for the base frame) where the TCP is when a motion ends, i.e. when every joint is
+# within this of the trajectory's last point (the driver's goal tolerance is 0.1 rad per joint).
+motion_end_tolerance: 0.01  # rad
+robot_id: robot             # the robot's body_id in RegionEvents (the twin's robot node)

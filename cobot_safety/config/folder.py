@@ -83,6 +83,11 @@ class ConfigFolder:
         return self.root / "safety-modes.yaml"
 
     @property
+    def geometry_file(self) -> Path:
+        """cell.yaml: the cell's geometry (the twin builds it; the ur_adapter reads the robot's regions)."""
+        return self.root / "cell.yaml"
+
+    @property
     def ur_file(self) -> Path:
         """The UR adapter's driver names and the cell's wiring into the robot's I/O."""
         return self.root / "ur.yaml"

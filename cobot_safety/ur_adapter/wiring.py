@@ -40,6 +40,7 @@ class DriverNames:
     unlock_protective_stop: str
     joint_trajectory: str
     joint_states: str
+    tcp_pose: str
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,6 +73,8 @@ class UrConfig:
     ssmon_slider_step: float
     pflim_slider: float
     separation: SeparationRule
+    motion_end_tolerance: float
+    robot_id: str
 
 
 def _pin(src: Src, *extra: str) -> Pin:
@@ -91,7 +94,8 @@ def _slider(src: Src) -> float:
 
 def load_ur_config(path: Path, safety_modes: Path) -> UrConfig:
     doc = load_yaml(path)
-    doc.header("cobot-ur", "driver", "timing", "wiring", "ssmon_slider_step", "pflim_slider")
+    doc.header("cobot-ur", "driver", "timing", "wiring", "ssmon_slider_step", "pflim_slider", "motion_end_tolerance",
+               "robot_id")
     fields = DriverNames.__dataclass_fields__
     d = doc["driver"].only(*fields)
     driver = DriverNames(**{key: d[key].text("a topic or service name") for key in fields})
@@ -113,4 +117,5 @@ def load_ur_config(path: Path, safety_modes: Path) -> UrConfig:
     if modes["format"].value != "cobot-safety-modes":
         raise modes["format"].fail("'cobot-safety-modes'")
     return UrConfig(file=str(path), driver=driver, timing=timing, wiring=wiring, ssmon_slider_step=step.number(),
-                    pflim_slider=_slider(doc["pflim_slider"]), separation=load_separation_rule(modes["separation"]))
+                    pflim_slider=_slider(doc["pflim_slider"]), separation=load_separation_rule(modes["separation"]),
+                    motion_end_tolerance=positive(doc["motion_end_tolerance"]), robot_id=doc["robot_id"].name())

@@ -104,10 +104,16 @@ class Scene:
         return self._memo[key]
 
     def tcp(self) -> np.ndarray:
+        return np.array(self._tcp_state()[4])
+
+    def tcp_orientation(self) -> np.ndarray:
+        """The TCP frame's orientation in the world, as a quaternion (x, y, z, w)."""
+        return np.array(self._tcp_state()[5])
+
+    def _tcp_state(self) -> Any:
         assert self.robot is not None
-        state = self._remembered(("tcp",), lambda: pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True,
-                                                                    physicsClientId=self.client))
-        return np.array(state[4])
+        return self._remembered(("tcp",), lambda: pb.getLinkState(self.robot, self.tcp_index, computeForwardKinematics=True,
+                                                                   physicsClientId=self.client))
 
     def robot_link_positions(self) -> np.ndarray:
         """World positions of every robot link frame (for link speeds)."""

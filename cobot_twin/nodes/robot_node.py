@@ -7,7 +7,8 @@ the part-present events of its gripper, and the ground-truth accidents.
 
 With ``--face ur`` the safety side is the UR driver's instead (robot_ur_face):
 the ur_adapter maps the safety controller onto it, and publishes the mode in
-force and the lamps; the robot's activity, location, parts and accidents stay.
+force, the lamps and the location (from the TCP pose); the robot's activity,
+parts and accidents stay.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+import numpy as np
 from cobot_msgs.msg import (
     AccidentEvent,
     ActivityStatus,
@@ -71,7 +73,7 @@ class RobotNode(NodeCore):
             "joints": self.publisher(JointState, t(Device.JOINT_STATES) if ur is None else ur.driver.joint_states),
             "status": self.publisher(ActivityStatus, t(Channel.ROBOT_STATUS)),
             **({"mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)} if direct else {}),
-            "region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION)),
+            **({"region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION))} if direct else {}),
             **({"scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
                 "cell_lamp": self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
                 "bench_lamp": self.publisher(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS))}
@@ -148,7 +150,7 @@ class RobotNode(NodeCore):
         self.state, out = self.core.step(self.state, inputs, step.dt_s, self.rng)
         self._publish(out)
         if self.ur is not None:
-            self.ur.publish()
+            self.ur.publish(self.scene.tcp() - np.array(self.setup.geometry.robot.base), self.scene.tcp_orientation())
 
     def _publish(self, out: RobotOutputs) -> None:
         stamp, s, name = self.stamp(), self.state, self.get_name()
@@ -160,9 +162,9 @@ class RobotNode(NodeCore):
         if direct and (self.first or out.mode is not None):
             self.pub["mode"].publish(fill(SafetyModeRequest(), stamp, mode=int(s.mode), requester=name,
                                           reason="watchdog: the safety controller is silent" if s.watchdog_tripped else ""))
-        if out.region_left is not None:
+        if direct and out.region_left is not None:
             self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region_left), entered=False))
-        if out.region is not None:
+        if direct and out.region is not None:
             self.pub["region"].publish(fill(RegionEvent(), stamp, body_id=name, region=int(out.region[0]), entered=True))
         if direct:
             self._publish_scaling_and_lamps(out, stamp)

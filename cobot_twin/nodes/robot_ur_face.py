@@ -6,7 +6,8 @@ inputs too.  What the calls do is cobot_twin.core.ur_face; here they become ROS:
 change the face's state when they are served, and the robot's turn reads it.  QoS as the driver's
 (its sources): io_states and speed_scaling reliable and volatile, the status topics latched
 (reliable, transient-local) and published only on change, starting from a default message, so
-that program_running false is not published until it has first been true.
+that program_running false is not published until it has first been true.  The TCP pose is the
+tcp_pose_broadcaster's, in the base frame; the ur_adapter makes the robot's location of it.
 
 io_states and speed_scaling go out once per turn of the robot: every lockstep step, or every
 tick of its live timer, which runs at the driver's controller cycle (timing.driver_rate: 125 Hz
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from geometry_msgs.msg import PoseStamped
 from std_msgs.msg import Bool, Float64
 from std_srvs.srv import Trigger
 from ur_dashboard_msgs.msg import RobotMode, SafetyMode
@@ -44,6 +46,7 @@ class UrFaceEndpoints:
         self.safety = node.publisher(SafetyMode, d.safety_mode, qos=UR_LATCHED_QOS)
         self.robot_mode = node.publisher(RobotMode, d.robot_mode, qos=UR_LATCHED_QOS)
         self.running = node.publisher(Bool, d.robot_program_running, qos=UR_LATCHED_QOS)
+        self.tcp_pose = node.publisher(PoseStamped, d.tcp_pose)
         self.trajectory_topic = d.joint_trajectory
         self.rate_hz = config.timing.driver_rate
         self.calls: list[str] = []  # every call served, in order (the summary's)
@@ -84,7 +87,14 @@ class UrFaceEndpoints:
     def motion(self) -> tuple[CellMode, float]:
         return self.face.motion(self.state)
 
-    def publish(self) -> None:
+    def publish(self, tcp_in_base: Any, orientation: Any) -> None:
+        """Every turn: io_states, speed_scaling and the TCP pose (base frame); the status on change."""
+        pose = PoseStamped()
+        pose.header.stamp, pose.header.frame_id = self.node.stamp(), "base"
+        p, q = pose.pose.position, pose.pose.orientation
+        p.x, p.y, p.z = (float(v) for v in tcp_in_base)
+        q.x, q.y, q.z, q.w = (float(v) for v in orientation)
+        self.tcp_pose.publish(pose)
         report = self.face.report(self.state)
         self.io.publish(_io_states(self.face.digital_inputs(curtain_clear=True), report))
         self.scaling.publish(Float64(data=float(report.speed_scaling_percent)))

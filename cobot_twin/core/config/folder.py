@@ -17,10 +17,6 @@ from cobot_twin.core.config.timing import TwinConfig, load_twin_config
 class TwinFolder(ConfigFolder):
     # ------------------------------------------------------------ the twin's layout
     @property
-    def geometry_file(self) -> Path:
-        return self.root / "cell.yaml"
-
-    @property
     def timing_file(self) -> Path:
         return self.root / "twin.yaml"
 
