@@ -128,9 +128,8 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without),
         silence={f.node: f.at for f in faults if f.kind is FaultKind.SILENCE}, meta=meta,
-        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
+        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member), robot=args.robot)
     remaps = [*args.remap, *(ur_remaps(folder) if args.robot == "ur" else [])]
-    graph.robot = args.robot
     recorded = topics.remapped(remaps)  # the names the bag holds
     checker = None
     if args.verify or args.props:

@@ -19,7 +19,9 @@ ROBOTS = ("direct", "ur")  # run_graph --robot
 UR_ADAPTER = "ur_adapter"
 UR_ADAPTER_MODULE = "cobot_safety.ur_adapter.node"
 UR_FACE_ARGS = ("--face", "ur")
-UR_ADAPTER_ARGS = ("--without-light-curtain",)
+# the adapter waits for the face's services as long as run_graph waits for discovery: the robot
+# twin's process builds its scene (pybullet) while the adapter's waits
+UR_ADAPTER_ARGS = ("--without-light-curtain", "--startup-wait", "30")
 
 
 def ur_remaps(folder: ConfigFolder) -> list[str]:

@@ -96,7 +96,7 @@ class UrAdapterNode(NodeCore):
         self.t_activity = self.subscription(ActivityStatus, t(Channel.ROBOT_STATUS))
         self.t_trajectory = self.subscription(JointTrajectory, d.joint_trajectory, qos=DEVICE_QOS)
         self.calls = DriverCalls(host, d, config.timing.service_timeout)
-        self.calls.wait_for_driver(config.timing.startup_wait)
+        self.calls.wait_for_driver(args.startup_wait if args.startup_wait is not None else config.timing.startup_wait)
         self.failures: list[str] = []
         self._io_silent_told = False
 
@@ -215,6 +215,8 @@ NODE = UrAdapterNode
 def build_parser() -> argparse.ArgumentParser:
     parser = add_common(argparse.ArgumentParser(description="the safety controller's channels onto the UR driver"))
     parser.add_argument("--ur-config", type=Path, default=None, help="the wiring file (default: the folder's ur.yaml)")
+    parser.add_argument("--startup-wait", type=float, default=None,
+                        help="seconds to wait for the driver's services (default: the wiring file's timing.startup_wait)")
     parser.add_argument("--without-light-curtain", action="store_true",
                         help="the light curtain reaches the safety controller on its own channel, not through the "
                              "robot's digital input: publish no LightGateTrigger")

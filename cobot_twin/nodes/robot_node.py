@@ -68,24 +68,24 @@ class RobotNode(NodeCore):
         t = setup.topic
         ur = load_ur_config(setup.ur_file, setup.safety_modes_file) if args.face == "ur" else None
         self.ur = UrFaceEndpoints(self, ur) if ur is not None else None
-        direct = self.ur is None  # the direct face: the safety controller's channels reach the robot itself
         self.pub = {
             "joints": self.publisher(JointState, t(Device.JOINT_STATES) if ur is None else ur.driver.joint_states),
             "status": self.publisher(ActivityStatus, t(Channel.ROBOT_STATUS)),
-            **({"mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS)} if direct else {}),
-            **({"region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION))} if direct else {}),
-            **({"scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
+            # the direct face's mode in force, location, speed scaling and lamps; the UR face's are the adapter's
+            **({"mode": self.publisher(SafetyModeRequest, t(Channel.MODE_STATUS), qos=STATUS_QOS),
+                "region": self.publisher(RegionEvent, t(Channel.ROBOT_REGION)),
+                "scaling": self.publisher(Float64, t(Device.SPEED_SCALING)),
                 "cell_lamp": self.publisher(OperatorNotification, t(Channel.CELL_NOTIFICATION_STATUS)),
                 "bench_lamp": self.publisher(OperatorNotification, t(Channel.WORKBENCH_NOTIFICATION_STATUS))}
-               if direct else {}),
+               if ur is None else {}),
             "parts": self.publisher(WorkpieceEvent, t(Device.WORKPIECES)),
             "accidents": self.publisher(AccidentEvent, t(Device.ACCIDENTS)),
         }
         self.topic_of = {
-            "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY) if direct else self.ur.trajectory_topic),
+            "goal": self.subscription(JointTrajectory, t(Device.JOINT_TRAJECTORY) if ur is None else ur.driver.joint_trajectory),
             "activity": self.subscription(RobotModeRequest, t(Channel.ROBOT_REQUEST), sort_key=sender_key),
         }
-        if direct:
+        if ur is None:  # the direct face: the safety controller's channels reach the robot itself
             self.topic_of.update({
                 "mode": self.subscription(SafetyModeRequest, t(Channel.MODE_REQUEST), sort_key=sender_key),
                 Channel.CELL_NOTIFICATION_REQUEST: self.subscription(OperatorNotification,
@@ -158,7 +158,7 @@ class RobotNode(NodeCore):
                                         velocity=list(out.velocity)))
         if self.first or out.activity is not None:
             self.pub["status"].publish(fill(ActivityStatus(), stamp, actor_id=name, activity=int(s.activity)))
-        direct = self.ur is None  # the direct face's mode in force, speed scaling and lamps (the UR face's: the adapter's)
+        direct = self.ur is None  # the direct face's mode in force, location, scaling and lamps (the UR face's: the adapter's)
         if direct and (self.first or out.mode is not None):
             self.pub["mode"].publish(fill(SafetyModeRequest(), stamp, mode=int(s.mode), requester=name,
                                           reason="watchdog: the safety controller is silent" if s.watchdog_tripped else ""))

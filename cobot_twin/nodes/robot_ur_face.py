@@ -47,7 +47,6 @@ class UrFaceEndpoints:
         self.robot_mode = node.publisher(RobotMode, d.robot_mode, qos=UR_LATCHED_QOS)
         self.running = node.publisher(Bool, d.robot_program_running, qos=UR_LATCHED_QOS)
         self.tcp_pose = node.publisher(PoseStamped, d.tcp_pose)
-        self.trajectory_topic = d.joint_trajectory
         self.rate_hz = config.timing.driver_rate
         self.calls: list[str] = []  # every call served, in order (the summary's)
         host = node.host

@@ -28,7 +28,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "integration"))
 from twin_run import run_graph  # noqa: E402
-from ur_checks import safeguard_stop_problems  # noqa: E402
+from ur_checks import safeguard_low_at, safeguard_stop_problems  # noqa: E402
 
 RUN_TIMEOUT_S = 900.0
 FAULTS = "kill:safety_controller@8,silence:laser_scanner@8,kill:light_barrier@8"
@@ -45,7 +45,9 @@ def one(folder: Path, name: str, *args: str) -> tuple[dict[str, Any] | None, flo
     started = time.monotonic()
     done, summary = run_graph(*args, "--bag", str(folder / name), env=dict(os.environ), timeout=RUN_TIMEOUT_S)
     wall = time.monotonic() - started
-    return summary, wall, "" if done.returncode == 0 else f"exit {done.returncode}: {done.stderr[-500:]}"
+    if done.returncode == 0 and summary is not None and "cycle_time" in summary:
+        return summary, wall, ""
+    return None, wall, f"exit {done.returncode}: {(summary or {}).get('reason')}: {done.stderr[-800:]}"
 
 
 def phases(summary: dict[str, Any]) -> list[tuple[str, str]]:
@@ -98,21 +100,25 @@ def main() -> int:
                 failed += bool(problems)
                 cycle = f"{ur['cycle_time']}" if ur else "-"
                 verdict = ur["verification"]["verdict"] if ur else "-"
-                print(f"{seed:>4} {engine:9} {direct['cycle_time'] if direct else '-'!s:>12} {cycle:>9} "
+                cycle_direct = direct["cycle_time"] if direct else "-"
+                print(f"{seed:>4} {engine:9} {cycle_direct!s:>12} {cycle:>9} "
                       f"{shift(direct, ur) if direct and ur else 0:>9.1f} {verdict:8} {wall_d:>11.1f} {wall_u:>8.1f}  "
                       f"{'yes' if not problems else 'NO: ' + '; '.join(problems)}", flush=True)
         for fault in [f for f in args.faults.split(",") if f]:
             name = fault.replace(":", "-").replace("@", "-")
             s, wall, err = one(folder, name, "--compose", "--robot", "ur", "--fault", fault, "--sim-limit", "30")
             problems = [err] if err else []
+            latency = "-"
             if s is not None and not err:
                 node = fault.split(":")[1].split("@")[0]
                 at = s["killed"][node] if fault.startswith("kill") else float(fault.split("@")[1])
                 problems += [f"accidents {s['accidents']}"] if s["accidents"] else []
                 problems += safeguard_stop_problems(folder / name, at)
+                low = safeguard_low_at(folder / name, at)
+                latency = f"{low - at:.1f} s" if low is not None else "never"
             failed += bool(problems)
-            print(f"fault {fault:28} wall {wall:5.1f} s  safeguard stop: {'yes' if not problems else 'NO: ' + '; '.join(problems)}",
-                  flush=True)
+            print(f"fault {fault:28} wall {wall:5.1f} s  safeguard output low after {latency}; stopped through it: "
+                  f"{'yes' if not problems else 'NO: ' + '; '.join(problems)}", flush=True)
     finally:
         if args.keep is not None:
             shutil.copytree(folder, args.keep, dirs_exist_ok=True)

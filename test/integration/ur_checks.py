@@ -14,6 +14,12 @@ IO_STATES = "/io_and_status_controller/io_states"
 UR_SAFETY_MODE = "/io_and_status_controller/safety_mode"
 
 
+def safeguard_low_at(bag: Path, at: float) -> float | None:
+    """When the safeguard output first went low after ``at`` (None: never)."""
+    return next((t for _, t, m in messages(bag, IO_STATES) if t > at and m.digital_out_states[SAFEGUARD_PIN].state is False),
+                None)
+
+
 def safeguard_stop_problems(bag: Path, at: float, within: float = 1.0, still_after: float = 2.0) -> list[str]:
     """Why the robot did not stop through its safeguard input after a fault at ``at`` (empty: it did):
     the safeguard output low within ``within`` and kept low, the robot's safety mode SAFEGUARD_STOP, the
