@@ -12,9 +12,10 @@ nothing is leased here.  A policy table synthesised from other model files
 than the loaded ones is refused (exit 2, both hashes named), as in run_graph,
 unless ``--allow-model-mismatch``, which the bag's metadata records.
 
-With ``--robot ur`` the ur_adapter starts too (before the recorder), against whatever UR driver
-(ur_robot_driver) is on the domain: it maps the controller's safety modes onto the driver's
-services and wiring (config/ur.yaml).  A driver service that is not there within the file's
+With ``--robot ur`` the ur_adapter and ur_location start too (before the recorder), against
+whatever UR driver (ur_robot_driver) is on the domain: the adapter maps the controller's
+safety modes onto the driver's services and wiring (config/ur.yaml), ur_location reports the
+robot's location.  A driver service that is not there within the file's
 startup_wait is an error naming it (exit 3), with no bag written.
 
 The process controller is not offered: it is one of the twin's nodes
@@ -50,6 +51,7 @@ from cobot_safety.record import snooper as snooper_node
 from cobot_safety.record.stamps import stamp_skew
 from cobot_safety.sim.hosting import LIVE_FLAG, add_host_options, make_hosted
 from cobot_safety.sim.spin import StopFlag, spin
+from cobot_safety.ur_adapter import location as ur_location_node
 from cobot_safety.ur_adapter import node as ur_adapter_node
 from cobot_safety.ur_adapter.calls import DriverMissing
 
@@ -62,7 +64,7 @@ ROS_ARGS = "--ros-args"
 # The deployed nodes, in the order they start: the recorder last, so that nothing fails after
 # its bag exists (the UR adapter, with --robot ur, before it: it may find no driver).
 DEPLOYED = (controller_node, classifier_node, snooper_node)
-WITH_UR = (controller_node, classifier_node, ur_adapter_node, snooper_node)
+WITH_UR = (controller_node, classifier_node, ur_adapter_node, ur_location_node, snooper_node)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -135,7 +137,8 @@ def node_args(deployment: Deployment) -> dict[str, list[str]]:
     snooper = ["--bag", str(deployment.bag), "--storage", deployment.storage, *config]
     snooper += [x for k, v in sorted(deployment.meta.items()) for x in ("--meta", f"{k}={v}")]
     return {controller_node.__name__: [*controller, LIVE_FLAG], classifier_node.__name__: [*config, LIVE_FLAG],
-            ur_adapter_node.__name__: [*config, LIVE_FLAG], snooper_node.__name__: [*snooper, LIVE_FLAG]}
+            ur_adapter_node.__name__: [*config, LIVE_FLAG], ur_location_node.__name__: [*config, LIVE_FLAG],
+            snooper_node.__name__: [*snooper, LIVE_FLAG]}
 
 
 def start(deployment: Deployment) -> list[Any]:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from cobot_safety.controller.provenance import ALLOW_FLAG
 from cobot_safety.node_common import SAFETY_CONTROLLER
-from cobot_safety.run.ur_robot import UR_ADAPTER, UR_ADAPTER_ARGS, UR_ADAPTER_MODULE, UR_FACE_ARGS
+from cobot_safety.run.ur_robot import UR_FACE_ARGS, UR_NODES
 from cobot_safety.sim.hosting import LED_FLAG, LIVE_FLAG
 
 CLOCK = "clock"
@@ -71,7 +71,7 @@ def operator_node_name(person: str) -> str:
 
 
 def all_names(operators: list[str], robot: str = "direct") -> list[str]:
-    return [operator_node_name(p) for p in operators] + list(NODES) + ([UR_ADAPTER] if robot == "ur" else [])
+    return [operator_node_name(p) for p in operators] + list(NODES) + (list(UR_NODES) if robot == "ur" else [])
 
 
 def build(opts: GraphOptions, summaries: Path) -> list[Node]:
@@ -106,8 +106,8 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
         if name == "robot" and opts.robot == "ur":
             args += UR_FACE_ARGS
         nodes.append(Node(name, module, tuple(args)))
-        if name == "robot" and opts.robot == "ur":  # after the robot: it waits for the face's services
-            nodes.append(Node(UR_ADAPTER, UR_ADAPTER_MODULE, (*common, *UR_ADAPTER_ARGS)))
+        if name == "robot" and opts.robot == "ur":  # after the robot: the adapter waits for the face's services
+            nodes += [Node(ur, module, (*common, *ur_args)) for ur, (module, ur_args) in UR_NODES.items()]
     nodes = [n for n in nodes if n.name not in opts.without]
     members = [n.name for n in nodes] + list(opts.outside_members)
     clock_args = ["--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",

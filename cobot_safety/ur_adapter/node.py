@@ -8,9 +8,8 @@ Names and wiring: config/ur.yaml.  Live (``--live``) beside the real driver, or 
 the lockstep run in its actuate phase beside the robot twin's UR face (run_graph --robot ur), so
 that its calls act in the next step, as the controller's commands do with the direct face.
 
-The robot's location, as RegionEvent on robot/region: the region of config/cell.yaml where the
-TCP pose is when a motion ends (regions.py), from the driver's joint_states, tcp pose and the
-trajectories sent to it.
+The robot's location is another node's, ur_location (location.py): it runs in the lockstep's
+sensors phase, right after the robot, as the twin's robot reports its location with the direct face.
 
 The robot has no watchdog over ROS: the adapter is it.  The safety controller's risk_state (its
 heartbeat) silent for timing.controller_watchdog trips the safeguard stop until the next mode
@@ -26,23 +25,18 @@ from pathlib import Path
 from typing import Any
 
 from cobot_msgs.msg import (
-    ActivityStatus,
     DistanceMeasurement,
     LightGateTrigger,
     OperatorNotification,
-    RegionEvent,
     RiskState,
     SafetyModeRequest,
 )
-from geometry_msgs.msg import PoseStamped
-from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64
-from trajectory_msgs.msg import JointTrajectory
 from ur_dashboard_msgs.msg import SafetyMode as UrSafetyMode
 from ur_msgs.msg import IOStates
 
 from cobot_safety.config.folder import ConfigFolder
-from cobot_safety.encodings import Activity, SafetyMode
+from cobot_safety.encodings import SafetyMode
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import add_common, fill
 from cobot_safety.qos import DEVICE_QOS, STATUS_QOS, UR_LATCHED_QOS
@@ -51,13 +45,10 @@ from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.ur_adapter.actions import UrCommander
 from cobot_safety.ur_adapter.calls import DriverCalls, DriverMissing, Outcome, describe
-from cobot_safety.ur_adapter.regions import RegionTracker, load_robot_regions
 from cobot_safety.ur_adapter.status import CurtainReader, StatusReader, scaling_fraction
 from cobot_safety.ur_adapter.wiring import load_ur_config
 
 EXIT_DRIVER_MISSING = 3
-MOTIONS = (Activity.EXCH_WRKP, Activity.WELDING)  # the robot's activities that move it (any other cuts a motion)
-UR_SAFEGUARD_STOP = 5  # ur_dashboard_msgs/SafetyMode: the motion was cut short
 SILENT_CONTROLLER = "the safety controller is silent"
 
 
@@ -88,13 +79,6 @@ class UrAdapterNode(NodeCore):
         self.t_scaling = self.subscription(Float64, d.speed_scaling, qos=DEVICE_QOS)
         self.t_safety = self.subscription(UrSafetyMode, d.safety_mode, qos=UR_LATCHED_QOS)
         self.t_running = self.subscription(Bool, d.robot_program_running, qos=UR_LATCHED_QOS)
-        # the location: joint states and pose before the trajectories (a new one after the old one's end)
-        self.tracker = RegionTracker(load_robot_regions(setup.geometry_file), config.motion_end_tolerance)
-        self.region = self.publisher(RegionEvent, t(Channel.ROBOT_REGION))
-        self.t_pose = self.subscription(PoseStamped, d.tcp_pose, qos=DEVICE_QOS)
-        self.t_joints = self.subscription(JointState, d.joint_states, qos=DEVICE_QOS)
-        self.t_activity = self.subscription(ActivityStatus, t(Channel.ROBOT_STATUS))
-        self.t_trajectory = self.subscription(JointTrajectory, d.joint_trajectory, qos=DEVICE_QOS)
         self.calls = DriverCalls(host, d, config.timing.service_timeout)
         self.calls.wait_for_driver(args.startup_wait if args.startup_wait is not None else config.timing.startup_wait)
         self.failures: list[str] = []
@@ -140,28 +124,8 @@ class UrAdapterNode(NodeCore):
             self.status.scaling = scaling_fraction(float(msg.data))
         elif topic == self.t_safety:
             self.status.ur_mode = int(msg.mode)
-            if self.status.ur_mode == UR_SAFEGUARD_STOP:
-                self._publish_region(self.tracker.ended())
         elif topic == self.t_running:
             self.status.running = bool(msg.data)
-        else:
-            self._located(topic, msg)
-
-    def _located(self, topic: str, msg: Any) -> None:
-        if topic == self.t_pose:
-            p = msg.pose.position
-            self._publish_region(self.tracker.pose((p.x, p.y, p.z)))
-        elif topic == self.t_joints:
-            self._publish_region(self.tracker.joints(list(msg.name), list(msg.position)))
-        elif topic == self.t_activity and Activity(msg.activity) not in MOTIONS:
-            self._publish_region(self.tracker.ended())
-        elif topic == self.t_trajectory and msg.points:
-            self.tracker.trajectory(list(msg.joint_names), list(msg.points[-1].positions))
-
-    def _publish_region(self, events: list[tuple[Any, bool]]) -> None:
-        for region, entered in events:
-            self.region.publish(fill(RegionEvent(), self.stamp(), body_id=self.config.robot_id, region=int(region),
-                                     entered=entered))
 
     def _settled(self, outcome: Outcome, now: float) -> None:
         if outcome.ok:
