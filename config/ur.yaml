@@ -53,6 +53,9 @@ pflim_slider: 0.3         # pflim: reduced mode on and this slider (safety-modes
 
 # The robot's location (RegionEvent on robot/region): the region of config/cell.yaml (robot.regions,
 # with robot.base for the base frame) where the TCP is when a motion ends, i.e. when every joint is
-# within this of the trajectory's last point (the driver's goal tolerance is 0.1 rad per joint).
-motion_end_tolerance: 0.01  # rad
+# within this of the trajectory's last point.  Tight, so that the end is not reported while the
+# robot is still closing in (the twin reaches the point exactly, and its activity changes then;
+# a step early, and the process controller sees the location before the activity).  On a real
+# robot set it to the arm's settling error (the driver's goal tolerance is 0.1 rad per joint).
+motion_end_tolerance: 0.0001  # rad
 robot_id: robot             # the robot's body_id in RegionEvents (the twin's robot node)
