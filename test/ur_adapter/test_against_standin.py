@@ -18,6 +18,7 @@ import pytest
 from cobot_msgs.msg import DistanceMeasurement, LightGateTrigger, SafetyModeRequest
 
 from cobot_safety.encodings import SafetyMode
+from cobot_safety.qos import STATUS_QOS
 
 from .conftest import CONFIG
 
@@ -39,15 +40,15 @@ def wait_until(condition: Callable[[], Any], what: str, timeout_s: float = WAIT_
 
 
 class Lines:
-    """A child's stdout, line by line, as it comes."""
+    """A child's stdout (or stderr), line by line, as it comes."""
 
-    def __init__(self, process: subprocess.Popen) -> None:
+    def __init__(self, process: subprocess.Popen, stream: str = "stdout") -> None:
         self.lines: list[str] = []
-        self.thread = threading.Thread(target=self._read, args=(process,), daemon=True)
+        self.thread = threading.Thread(target=self._read, args=(getattr(process, stream),), daemon=True)
         self.thread.start()
 
-    def _read(self, process: subprocess.Popen) -> None:
-        for line in process.stdout:
+    def _read(self, stream: Any) -> None:
+        for line in stream:
             self.lines.append(line.strip())
 
     def events(self) -> list[dict[str, Any]]:
@@ -74,7 +75,10 @@ class Cell:
         self.String = String
         self.status: list[SafetyModeRequest] = []
         self.gate: list[LightGateTrigger] = []
-        self.status_sub = self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append, 50)
+        # latched as the adapter publishes it: the status sent before the adapter's writer matched this
+        # reader (discovery is not symmetric) still arrives
+        self.status_sub = self.node.create_subscription(SafetyModeRequest, "safety/mode_status", self.status.append,
+                                                        STATUS_QOS)
         self.node.create_subscription(LightGateTrigger, "cell/light_barrier", self.gate.append, 50)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
