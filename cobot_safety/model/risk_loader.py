@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from cobot_safety.model.code import Code, origin_of, parse_code
+from cobot_safety.model.extends import load_extending
 from cobot_safety.model.names import REWARD_KINDS
 from cobot_safety.model.risk import (
     ActionWeights,
@@ -26,7 +27,7 @@ from cobot_safety.model.risk import (
     Target,
     VariableMessages,
 )
-from cobot_safety.model.source import Src, load_yaml, resolve
+from cobot_safety.model.source import Src, resolve
 
 FORMAT = "cobot-risk-model"
 
@@ -86,8 +87,10 @@ def _names_in(src: Src, allowed: set[str] | tuple[str, ...], what: str) -> tuple
 
 
 def load_risk(path: Path) -> RiskModel:
-    """Read and check a risk model file (references into the process are checked in :mod:`cell`)."""
-    doc = load_yaml(path)
+    """Read and check a risk model file (references into the process are checked in :mod:`cell`).
+    A model may extend another and give only what differs (the two-operator cell extends the
+    case study's; :mod:`cobot_safety.model.extends` has the merge rules)."""
+    doc = load_extending(path)
     doc.header(FORMAT, "name", "process", "activities", "safety_modes", "shutdown_activity", "predicates", "final",
                "mishap_escalation", "factors", "risk_gradient", "rewards", "interface")
 
