@@ -35,7 +35,13 @@ from typing import Any
 
 from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.controller import node as controller_node
-from cobot_safety.controller.provenance import ALLOW_FLAG, check_model, model_files, refusal
+from cobot_safety.controller.provenance import (
+    ALLOW_FLAG,
+    check_model,
+    model_files,
+    recorded_cell,
+    refusal,
+)
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.model.source import ModelError
@@ -104,7 +110,7 @@ def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
     meta = {bags.META_CONTROLLER: str(args.controller),
             bags.META_CONTROLLER_SHA256: hashlib.sha256(args.controller.read_bytes()).hexdigest(),
             bags.META_COMMAND: shlex.join(["python", "-m", "cobot_safety.deploy", *command])}
-    if mismatches := check_model(table.meta, model_files(folder.cell)):
+    if mismatches := check_model(table.meta, model_files(recorded_cell(folder, table.meta))):
         message = refusal(args.controller, mismatches)
         if not args.allow_model_mismatch:
             raise ValueError(message)

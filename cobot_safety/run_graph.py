@@ -35,6 +35,7 @@ from cobot_safety.controller.provenance import (
     ModelMismatch,
     check_model,
     model_files,
+    recorded_cell,
     refusal,
 )
 from cobot_safety.interface.topics import Device
@@ -160,7 +161,7 @@ def _controller(name: str | None, folder: ConfigFolder, cell: Cell, allow_mismat
     file = Path(name) if name else folder.default_controller
     table = PolicyTable.load(file)
     constants = {k: float(v) for k, v in table.meta.get("constants", {}).items() if k in cell.process.parameters}
-    mismatches = check_model(table.meta, model_files(cell))
+    mismatches = check_model(table.meta, model_files(recorded_cell(folder, table.meta)))
     if not mismatches:
         return ChosenController(str(file), file, constants)
     message = refusal(file, mismatches)

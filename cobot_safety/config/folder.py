@@ -113,6 +113,18 @@ class ConfigFolder:
     def cell(self) -> Cell:
         return self.load("cell", lambda: load_cell(self.risk_model))
 
+    def cell_models(self) -> list[Path]:
+        """The turn-based cell models this folder ships: the case study's, then its variants,
+        each in a folder of its own under workcell/ (two-operators/); a policy table may have
+        been synthesised from any of them, and they share the case study's interface."""
+        return [self.risk_model, *sorted(self.workcell.glob(f"*/{RISK_MODEL}"))]
+
+    def cell_at(self, risk_model: Path) -> Cell:
+        """One of :meth:`cell_models`, loaded once."""
+        if Path(risk_model) == self.risk_model:
+            return self.cell
+        return self.load(f"cell:{risk_model}", lambda: load_cell(Path(risk_model)))
+
     @property
     def topics(self) -> InterfaceMap:
         return self.load("topics", lambda: load_interface(self.interface_file, self.cell))

@@ -38,6 +38,7 @@ from cobot_safety.controller.provenance import (
     ModelMismatch,
     check_model,
     model_files,
+    recorded_cell,
     refusal,
     verified_figures,
 )
@@ -117,7 +118,7 @@ class SafetyControllerNode(NodeCore):
 
     def _check_model(self, meta: dict[str, Any], allowed: bool) -> None:
         """Refuse a table synthesised from other model files (ModelMismatch), unless allowed; log what was verified."""
-        mismatches = check_model(meta, model_files(self.cell))
+        mismatches = check_model(meta, model_files(recorded_cell(self.setup, meta)))
         if mismatches and not allowed:
             raise ModelMismatch(refusal(self.description, mismatches))
         if mismatches:

@@ -4,7 +4,8 @@ A policy table is verified for the model it was synthesised from, and for no oth
 same table run against an edited risk or process model controls a cell whose figures no one
 has checked.  The table records the SHA-256 of both model files (``model.risk_model`` and
 ``model.process_model``, written by the synthesis); here those are compared with the files
-actually loaded.  The check is pure (the files' hashes are read once, by :func:`model_files`),
+actually loaded: the folder's model whose hash the table records (:func:`recorded_cell`; the
+case study's when none has).  The check is pure (the files' hashes are read once, by :func:`model_files`),
 so run_graph can refuse a mismatch before any node starts and the controller node can refuse
 it when started alone.
 """
@@ -17,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from cobot_safety.config.folder import ConfigFolder
 from cobot_safety.model.cell import Cell
 
 RISK_MODEL = "risk_model"
@@ -60,6 +62,20 @@ class Mismatch:
 def model_files(cell: Cell) -> tuple[ModelFile, ...]:
     """The loaded cell's risk model and the process model it names, hashed."""
     return (ModelFile.read(RISK_MODEL, Path(cell.risk.file)), ModelFile.read(PROCESS_MODEL, Path(cell.process.file)))
+
+
+def recorded_cell(folder: ConfigFolder, meta: Mapping[str, Any]) -> Cell:
+    """The model a table was synthesised from, as the folder ships it: of the folder's cell
+    models (the case study's and its variants, such as the two-operator cell), the one whose
+    risk model's hash the table records.  A table that records none of them is checked
+    against the case study's model, so that :func:`check_model` names the mismatch."""
+    model = meta.get("model")
+    record = model.get(RISK_MODEL) if isinstance(model, Mapping) else None
+    recorded = record.get("sha256") if isinstance(record, Mapping) else None
+    for path in folder.cell_models():
+        if recorded and ModelFile.read(RISK_MODEL, path).sha256 == recorded:
+            return folder.cell_at(path)
+    return folder.cell
 
 
 def check_model(meta: Mapping[str, Any], files: Sequence[ModelFile]) -> list[Mismatch]:
