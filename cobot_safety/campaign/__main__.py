@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 
+from cobot_safety.campaign.compare import ORDER
 from cobot_safety.campaign.store import CampaignMismatch
 from cobot_safety.config.location import ConfigNotFound
 from cobot_safety.model.source import ModelError
@@ -66,6 +67,9 @@ def compare_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m cobot_safety.campaign compare",
                                 description="the same test vectors with the synthesised controller, always-stop and none")
     p.add_argument("--use-case", default="U", help="U, MU or a campaign file (config/campaigns/)")
+    p.add_argument("--controllers", default=",".join(ORDER),
+                   help="the controllers to compare, comma-separated: 'default', 'always-stop', 'none' or policy table files "
+                        f"(default: {','.join(ORDER)})")
     _common(p)
     return p
 
@@ -152,7 +156,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             summary = compare(args.use_case, args.tests, args.seed, args.out, args.jobs, engine,
                               lambda c, out: [*base, str(out), "--controller", c, *chosen, *on_cluster],
-                              run)
+                              run, tuple(c for c in args.controllers.split(",") if c))
             _print(summary, args.json, [f"compare: report {summary['report']}"])
             return 0 if summary["ok"] else EXIT_FAILED
         command = [*base, str(args.out), *(["--controller", args.controller] if args.controller != "default" else []),

@@ -1,4 +1,5 @@
-"""Utility in the twin (RQ2): the same test vectors under the synthesised controller, always-stop and none.
+"""Utility in the twin (RQ2): the same test vectors under the synthesised controller, always-stop and none
+(or under the controllers --controllers names: another policy table beside the shipped one, say).
 
 Each controller's tests are a campaign of their own under DIR/<controller>/
 (restartable like any other).  The comparison puts side by side what the
@@ -38,50 +39,86 @@ def twin_figures(results: list[dict[str, Any]]) -> dict[str, Any]:
             "safety_modes": {m: round(sum(v) / len(results), 2) for m, v in sorted(modes.items())}}
 
 
-def model_figures() -> dict[str, dict[str, float] | None]:
-    """Table 6's productivity and risk of the shipped controller and of none."""
+def folder_name(controller: str) -> str:
+    """Where a controller's campaign goes under the comparison's folder: a table by its file's stem."""
+    return controller if controller in ORDER else Path(controller).stem
+
+
+def _table_figures(path: Path) -> dict[str, float]:
+    """Table 6's productivity and risk of a policy table's configuration, in the model it was synthesised from."""
+    from cobot_safety.controller.provenance import recorded_cell
+    from cobot_safety.synthesis.generation.design_space import parse_controller
+    from cobot_safety.synthesis.storm.evaluate import Evaluator
+
+    table = json.loads(path.read_text())
+    cell = recorded_cell(ConfigFolder.installed(), table)
+    config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
+    figures = Evaluator(cell, "mdp", table.get("constants", {})).evaluate([config])[0]
+    return {"productivity": figures.productivity, "risk": figures.risk, "states": figures.states}
+
+
+def model_figures(controllers: tuple[str, ...] = ORDER) -> dict[str, dict[str, float] | None]:
+    """Table 6's productivity and risk of each controller: a table's in its own model, none's in the case study's."""
     from cobot_safety.campaign.session import default_table
     from cobot_safety.model.cell import load_cell
-    from cobot_safety.synthesis.generation.design_space import parse_controller
     from cobot_safety.synthesis.generation.generator import Configuration
     from cobot_safety.synthesis.storm.evaluate import Evaluator
 
-    cell = load_cell(ConfigFolder.installed().risk_model)
-    table = json.loads(default_table().read_text())
-    config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
-    shipped, none = Evaluator(cell, "mdp", table.get("constants", {})).evaluate([config, Configuration(False)])
-    return {"default": {"productivity": shipped.productivity, "risk": shipped.risk},
-            "always-stop": None, "none": {"productivity": none.productivity, "risk": none.risk}}
+    out: dict[str, dict[str, float] | None] = {}
+    for controller in controllers:
+        if controller == "always-stop":
+            out[controller] = None
+        elif controller == "none":
+            cell = load_cell(ConfigFolder.installed().risk_model)
+            none = Evaluator(cell, "mdp", {}).evaluate([Configuration(False)])[0]
+            out[controller] = {"productivity": none.productivity, "risk": none.risk, "states": none.states}
+        else:
+            out[controller] = _table_figures(default_table() if controller == "default" else Path(controller))
+    return out
 
 
 def compare(use_case: str, tests: int, seed: int, out: Path, jobs: int, engine: str,
-            command: Callable[[str, Path], list[str]], run_campaign: Callable[..., dict[str, Any]]) -> dict[str, Any]:
+            command: Callable[[str, Path], list[str]], run_campaign: Callable[..., dict[str, Any]],
+            controllers: tuple[str, ...] = ORDER) -> dict[str, Any]:
     runs: dict[str, dict[str, Any]] = {}
-    for controller in ORDER:
-        folder = out / controller
+    for controller in controllers:
+        folder = out / folder_name(controller)
         summary = run_campaign(use_case, tests, seed, folder, controller, jobs, engine, False, None,
-                               f"{use_case}/{controller}", command(controller, folder))
+                               f"{use_case}/{folder_name(controller)}", command(controller, folder))
         results = [json.loads(p.read_text()) for p in sorted((folder / "tests").glob("*/result.json"))]
         runs[controller] = {"summary": summary, "twin": twin_figures(results)}
-    model = model_figures()
-    shipped, stop, none = (runs[c]["twin"] for c in ORDER)
-    checks = {"the synthesised controller has no accident": shipped["accidents"] == 0,
-              "it completes the cycle faster than always-stop": (shipped["cycle_time"] or 1e9) < (stop["cycle_time"] or 1e9),
-              "none has accidents": none["accidents"] > 0}
+    model = model_figures(controllers)
+    checks = _checks({c: runs[c]["twin"] for c in controllers})
     report = out / "report.html"
-    _write(report, use_case, tests, seed, runs, model, checks)
+    _write(report, use_case, tests, seed, runs, model, checks, controllers)
     summary = {"use_case": use_case, "tests": tests, "seed": seed, "ok": all(checks.values()), "checks": checks,
-               "controllers": {c: {**runs[c]["twin"], "model": model[c], "report": runs[c]["summary"]["report"]}
-                               for c in ORDER},
+               "controllers": {folder_name(c): {**runs[c]["twin"], "model": model[c], "report": runs[c]["summary"]["report"]}
+                               for c in controllers},
                "report": str(report)}
     (out / "summary.json").write_text(json.dumps(summary, indent=1, sort_keys=True))
     return summary
 
 
+def _checks(twin: dict[str, dict[str, Any]]) -> dict[str, bool]:
+    """What the comparison expects of the controllers it compares: every table has no accident and,
+    beside always-stop, completes the cycle faster; none has accidents."""
+    checks: dict[str, bool] = {}
+    tables = [c for c in twin if c not in ("always-stop", "none")]
+    for c in tables:
+        name = "the synthesised controller" if c == "default" else folder_name(c)
+        checks[f"{name} has no accident"] = twin[c]["accidents"] == 0
+        if "always-stop" in twin:
+            faster = (twin[c]["cycle_time"] or 1e9) < (twin["always-stop"]["cycle_time"] or 1e9)
+            checks[f"{'it' if c == 'default' else name} completes the cycle faster than always-stop"] = faster
+    if "none" in twin:
+        checks["none has accidents"] = twin["none"]["accidents"] > 0
+    return checks
+
+
 def _write(path: Path, use_case: str, tests: int, seed: int, runs: dict[str, Any], model: dict[str, Any],
-           checks: dict[str, bool]) -> None:
+           checks: dict[str, bool], controllers: tuple[str, ...]) -> None:
     modes = sorted({m for r in runs.values() for m in r["twin"]["safety_modes"]})
-    head = "".join(f"<th>{escape(c)}</th>" for c in ORDER)
+    head = "".join(f"<th>{escape(folder_name(c))}</th>" for c in controllers)
 
     def row(label: str, cells: list[str]) -> str:
         return f"<tr><th>{escape(label)}</th>" + "".join(f"<td>{escape(x)}</td>" for x in cells) + "</tr>"
@@ -89,7 +126,7 @@ def _write(path: Path, use_case: str, tests: int, seed: int, runs: dict[str, Any
     def fmt(x: Any, unit: str = "") -> str:
         return "—" if x is None else (f"{x:.2f}{unit}" if isinstance(x, float) else f"{x}{unit}")
 
-    twin = [runs[c]["twin"] for c in ORDER]
+    twin = [runs[c]["twin"] for c in controllers]
     rows = [row("tests passed", [f"{t['passed']} of {t['tests']}" for t in twin]),
             row("accidents (tests with one)", [f"{t['accidents']} ({t['tests_with_accidents']})" for t in twin]),
             row("hard stops per test", [fmt(t["hard_stops"]) for t in twin]),
@@ -97,9 +134,10 @@ def _write(path: Path, use_case: str, tests: int, seed: int, runs: dict[str, Any
             row("mean time to complete the cycle", [fmt(t["cycle_time"], " s") for t in twin])]
     rows += [row(f"mean time in {m}", [fmt(t["safety_modes"].get(m, 0.0), " s") for t in twin]) for m in modes]
     rows += [row("model: productivity (Table 6)", [fmt(model[c]["productivity"]) if model[c] else "not in the design space"
-                                                    for c in ORDER]),
-             row("model: risk (Table 6)", [fmt(model[c]["risk"]) if model[c] else "not in the design space" for c in ORDER])]
-    links = "".join(f"<li><a href='{escape(c)}/report.html'>{escape(c)}</a></li>" for c in ORDER)
+                                                    for c in controllers]),
+             row("model: risk (Table 6)", [fmt(model[c]["risk"]) if model[c] else "not in the design space" for c in controllers]),
+             row("model: states (MDP)", [fmt(model[c]["states"]) if model[c] else "—" for c in controllers])]
+    links = "".join(f"<li><a href='{escape(folder_name(c))}/report.html'>{escape(folder_name(c))}</a></li>" for c in controllers)
     verdicts = "".join(f"<li class='{'passed' if ok else 'failed'}'>{escape(k)}: {'yes' if ok else 'NO'}</li>"
                        for k, ok in checks.items())
     html = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>compare</title><style>"

@@ -14,7 +14,7 @@ from cobot_safety.campaign.spec import Campaign, campaign_path, load_campaign
 from cobot_safety.campaign.store import RESULT, Plan, folder_of, forget, prepare, sha256, write_json
 from cobot_safety.campaign.vectors import TestVector, draw
 from cobot_safety.config.folder import ConfigFolder
-from cobot_safety.model.cell import Cell, load_cell
+from cobot_safety.model.cell import Cell
 
 BASELINES = ("none", "always-stop")
 
@@ -49,9 +49,13 @@ class Session:
     def open(cls, use_case: str, tests: int, seed: int, out: Path, controller: str, engine: str,
              snapshots: bool) -> Session:
         folder = ConfigFolder.installed()
-        cell = load_cell(folder.risk_model)
-        campaign = load_campaign(campaign_path(use_case, folder.campaigns), cell)
         run_controller, table, table_hash = resolve_controller(controller)
+        # the model the table was synthesised from: its reachable set is what the coverage counts against
+        from cobot_safety.controller.provenance import recorded_cell
+        from cobot_safety.controller.table import PolicyTable
+
+        cell = recorded_cell(folder, PolicyTable.load(table).meta)
+        campaign = load_campaign(campaign_path(use_case, folder.campaigns), cell)
         vectors = tuple(draw(campaign, tests, seed))
         plan = Plan(campaign.name, campaign.file, sha256(campaign.file), tuple(str(f) for f in campaign.scenarios), campaign.wait_names,
                     seed, run_controller, table_hash, sha256(folder.runtime_properties), engine, snapshots,
