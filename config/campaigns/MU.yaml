@@ -1,7 +1,8 @@
 # The test campaign of the misuse case MU (paper Sec. 7.1, Fig. 21): two
 # operators, the second entering the cell while the first has the arm across
-# the workbench.  The models assume one operator, so the campaign is expected
-# to find failures and to report them.
+# the workbench.  The case study's model assumes one operator, so under the
+# shipped controller the campaign finds failures and reports them; the
+# two-operator controller (config/controllers/two-operators.json) handles it.
 format: cobot-campaign
 version: 1
 name: MU
@@ -10,4 +11,4 @@ scenario: ../scenarios/MU.yaml
 vector:
   total: 19.5                 # seconds, the sum of the four waits
   lower: {at_workbench: 10.0, at_welder: 2.0}   # the first operator stays while the second walks in
-situations: shared/situations.yaml   # what the coverage counts
+situations: shared/situations-two-people.yaml   # what the coverage counts
