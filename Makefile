@@ -53,7 +53,7 @@ help:
 	@echo "make test       setup, then run the test suite (pytest test/)"
 	@echo "make run        setup, then run the twin: use case U with the synthesised controller (ARGS='--json' etc.)"
 	@echo "make lint       setup, then ruff check and the import contracts of .importlinter"
-	@echo "make controller setup, then regenerate config/controllers/default.json (pareto choice, policy table)"
+	@echo "make controller setup, then regenerate config/controllers/default.json and two-operators.json (pareto choice, policy table)"
 	@echo "make lock       regenerate requirements-lock.txt from requirements.txt in a scratch venv"
 	@echo "make clean      remove build/ and the setup stamps (forces a re-install, keeps downloads)"
 	@echo "make distclean  remove build/ and $(VENV)"
@@ -126,11 +126,19 @@ lint: setup
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/lint-imports --no-cache --no-logo
 
-# The shipped controller: the pareto choice of the models, as a policy table.
+# The shipped controllers: the pareto choice of each model, as a policy table: the
+# case study's, and the two-operator cell's (a model 30 times larger, so a smaller
+# search: 12 candidates over 6 generations per configuration).
+TWO_OPERATORS := config/workcell/two-operators/risk-model.yaml
 controller: setup
 	rm -rf build/pareto
 	$(VENV_PY) -m cobot_safety.synthesis pareto --out build/pareto
 	$(VENV_PY) -m cobot_safety.synthesis policy --chosen build/pareto/chosen.json --out config/controllers/default.json
+	rm -rf build/pareto-two-operators
+	$(VENV_PY) -m cobot_safety.synthesis pareto --model $(TWO_OPERATORS) --population 12 --generations 6 \
+	  --out build/pareto-two-operators
+	$(VENV_PY) -m cobot_safety.synthesis policy --model $(TWO_OPERATORS) --chosen build/pareto-two-operators/chosen.json \
+	  --out config/controllers/two-operators.json
 
 lock: $(VENV_STAMP)
 	$(VENV_PY) tools/lock_requirements.py --python $(PYTHON) \
