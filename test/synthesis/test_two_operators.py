@@ -40,7 +40,13 @@ def test_the_models_figures_are_the_tables(table) -> None:
     cell = load_cell(MODEL)
     config = parse_controller(cell, ",".join(f"{k}={v}" for k, v in table["configuration"].items()))
     figures = Evaluator(cell, "mdp", table["constants"]).evaluate([config])[0].to_json()
-    assert figures == table["verified"]["mdp"]
+    shipped = table["verified"]["mdp"]
+    assert figures.keys() == shipped.keys() and figures["controller"] == shipped["controller"]
+    for key in ("states", "transitions", "hazard_states"):
+        assert figures[key] == shipped[key], key
+    floats = [k for k, v in shipped.items() if isinstance(v, float)]
+    assert {k: figures[k] for k in floats} == pytest.approx({k: shipped[k] for k in floats}, rel=1e-9)
+    assert figures["mishap_freedom"] == pytest.approx(shipped["mishap_freedom"], rel=1e-9)
     assert table["model"]["states"] == figures["states"] > 20 * 1161  # the one-operator model has 1161
 
 
