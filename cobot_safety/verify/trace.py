@@ -25,6 +25,7 @@ no phase is lost to the zero-order hold.
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -63,9 +64,13 @@ class Trace:
 
 
 class _Recorder:
-    def __init__(self, initial: dict[str, int]) -> None:
+    """Change points of variables; ``keep`` False keeps only the last point of each (an online reader's memory)."""
+
+    def __init__(self, initial: dict[str, int], keep: bool = True,
+                 listener: Callable[[str, float, int], None] | None = None) -> None:
         self.values: dict[str, list[tuple[float, int]]] = {k: [(0.0, int(v))] for k, v in initial.items()}
         self.reported: dict[str, float] = {}  # variable -> when a message first said its value
+        self.keep, self.listener = keep, listener
 
     def set(self, var: str, t: float, value: int) -> None:
         points = self.values.setdefault(var, [(0.0, int(value))])
@@ -75,8 +80,13 @@ class _Recorder:
             return
         if last_t >= t:  # one more value at the same sim time: keep the order, a microsecond later
             t = last_t + MICRO
-        points.append((t, int(value)))
+        if self.keep:
+            points.append((t, int(value)))
+        else:
+            points[-1] = (t, int(value))
         self.reported.setdefault(var, t)
+        if self.listener is not None:
+            self.listener(var, t, int(value))
 
 
 def trace_variables(cell: Cell, bindings: dict[str, Binding]) -> set[str]:
@@ -85,85 +95,117 @@ def trace_variables(cell: Cell, bindings: dict[str, Binding]) -> set[str]:
              ACCIDENTS, CYCLE, REGION})
 
 
+class TraceFeed:
+    """What each message of a wanted topic does to the trace's variables: one home for the offline
+    reader (every change point kept) and the online monitor (``keep`` False, changes to ``listener``).
+
+    ``expected`` is each wanted topic's message type (from the interface file); ``source`` the topic each
+    variable comes from; ``sensors`` the sensor variables whose reports are their liveness."""
+
+    def __init__(self, cell: Cell, topics: InterfaceMap, bindings: dict[str, Binding], controller: str,
+                 keep: bool = True, listener: Callable[[str, float, int], None] | None = None,
+                 person_listener: Callable[[str, float, int], None] | None = None,
+                 report_listener: Callable[[str, float], None] | None = None) -> None:
+        from cobot_safety.interface.convert import model_initial
+
+        initial = model_initial(cell)
+        self.controller, self.keep = controller, keep
+        self.status: dict[str, list[tuple[str, Binding]]] = defaultdict(list)
+        self.command: dict[str, list[tuple[str, Binding]]] = defaultdict(list)
+        self.expected: dict[str, str] = {}  # topic -> its message type
+        self.source: dict[str, str] = {}  # variable -> the topic it comes from (requests and phases may never be sent)
+        for var, b in bindings.items():
+            topic = topics[b.status.channel]
+            self.status[topic.absolute].append((var, b))
+            self.expected[topic.absolute], self.source[var] = topic.type, topic.absolute
+            if b.command is not None:
+                topic = topics[b.command.channel]
+                self.command[topic.absolute].append((var, b))
+                self.expected[topic.absolute] = topic.type
+        self.risk, self.accidents_topic, self.region_topic, self.process_topic = (
+            topics[k].absolute for k in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS))
+        for key in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS):
+            self.expected[topics[key].absolute] = topics[key].type
+        self.source.update({ACCIDENTS: self.accidents_topic, CYCLE: self.process_topic, REGION: self.region_topic})
+        self.sensors = {f.detector.sensor for f in cell.factors}
+        self.phase_var = {f.name: f.phase for f in cell.factors}
+        self.rec = _Recorder({**{v: initial[v] for v in bindings},
+                              **{requested(v): initial[v] for v in cell.risk.interface.controlled},
+                              **{p: int(FactorPhase.INACT) for p in self.phase_var.values()}, ACCIDENTS: 0, CYCLE: 0},
+                             keep, listener)
+        self.persons: dict[str, _Recorder] = {}
+        self.reports: dict[str, list[float]] = {s: [] for s in self.sensors}
+        self.accidents: list[dict[str, Any]] = []
+        self.person_listener, self.report_listener = person_listener, report_listener
+
+    def wrong_type(self, topic: str, msgtype: str) -> str | None:
+        """Why a topic of this type cannot be read (None if it can)."""
+        if topic in self.expected and msgtype != self.expected[topic]:
+            return f"topic {topic}: expected messages of type {self.expected[topic]} (the interface file), found {msgtype}"
+        return None
+
+    def message(self, topic: str, t: float, msg: Any) -> None:
+        """Apply one message of a wanted topic, logged at ``t`` (seconds from the bag's start)."""
+        rec = self.rec
+        for var, b in self.status.get(topic, []):
+            if b.status.selects(msg):
+                rec.set(var, t, b.status.read(msg))
+                if var in self.sensors:
+                    if self.keep:
+                        self.reports[var].append(t)
+                    if self.report_listener is not None:
+                        self.report_listener(var, t)
+        for var, b in self.command.get(topic, []):
+            if getattr(msg, "requester", None) == self.controller and b.command is not None and b.command.selects(msg):
+                rec.set(requested(var), t, b.command.read(msg))
+        if topic == self.risk:
+            for name, phase in zip(msg.factor_names, msg.phases, strict=True):
+                if name in self.phase_var:
+                    rec.set(self.phase_var[name], t, int(phase))
+        elif topic == self.accidents_topic:
+            self.accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
+                                   "bodies": list(msg.bodies), "description": msg.description})
+            rec.set(ACCIDENTS, t, len(self.accidents))
+        elif topic == self.region_topic:
+            person = self.persons.get(msg.body_id)
+            if person is None:
+                listen = self.person_listener
+                person = self.persons[msg.body_id] = _Recorder(
+                    {}, self.keep, None if listen is None else (lambda _v, at, value, who=msg.body_id: listen(who, at, value)))
+            if msg.entered:
+                person.set(REGION, t, int(msg.region))
+        elif topic == self.process_topic and msg.cycle_completed:
+            rec.set(CYCLE, t, 1)
+
+
 def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, Binding], controller: str) -> Trace:
     """Read ``bag``; raises BadBag with the file and what was expected."""
     from rosbags.rosbag2 import Reader
 
-    from cobot_safety.interface.convert import model_initial
     from cobot_safety.record.bags import log_origin, typestore
 
     if not Path(bag).is_dir():
         raise BadBag(f"{bag}: expected a rosbag2 folder, found " + ("a file" if Path(bag).exists() else "nothing there"))
     if not (Path(bag) / "metadata.yaml").is_file():
         raise BadBag(f"{bag}: expected a rosbag2 folder with metadata.yaml, found none (a bag still being written?)")
-    initial = model_initial(cell)
-    status: dict[str, list[tuple[str, Binding]]] = defaultdict(list)
-    command: dict[str, list[tuple[str, Binding]]] = defaultdict(list)
-    expected: dict[str, str] = {}  # topic -> its message type
-    source: dict[str, str] = {}  # variable -> the topic it comes from (requests and phases may never be sent)
-    for var, b in bindings.items():
-        topic = topics[b.status.channel]
-        status[topic.absolute].append((var, b))
-        expected[topic.absolute], source[var] = topic.type, topic.absolute
-        if b.command is not None:
-            topic = topics[b.command.channel]
-            command[topic.absolute].append((var, b))
-            expected[topic.absolute] = topic.type
-    risk, accidents_topic, region_topic, process_topic = (
-        topics[k].absolute for k in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS))
-    for key in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS):
-        expected[topics[key].absolute] = topics[key].type
-    source.update({ACCIDENTS: accidents_topic, CYCLE: process_topic, REGION: region_topic})
-    sensors = {f.detector.sensor for f in cell.factors}
-    phase_var = {f.name: f.phase for f in cell.factors}
-    rec = _Recorder({**{v: initial[v] for v in bindings}, **{requested(v): initial[v] for v in cell.risk.interface.controlled},
-                     **{p: int(FactorPhase.INACT) for p in phase_var.values()}, ACCIDENTS: 0, CYCLE: 0})
-    persons: dict[str, _Recorder] = {}
-    reports: dict[str, list[float]] = {s: [] for s in sensors}
-    accidents: list[dict[str, Any]] = []
+    feed = TraceFeed(cell, topics, bindings, controller)
     counts: dict[str, int] = defaultdict(int)
-    wanted = set(expected)
     store = typestore()
     end = 0.0
     try:
         with Reader(Path(bag)) as reader:
             for c in reader.connections:
                 counts[c.topic] += 0
-                if c.topic in wanted and c.msgtype != expected[c.topic]:
-                    raise BadBag(f"{bag}: topic {c.topic}: expected messages of type {expected[c.topic]} "
-                                 f"(the interface file), found {c.msgtype}")
+                why = feed.wrong_type(c.topic, c.msgtype)
+                if why:
+                    raise BadBag(f"{bag}: {why}")
             origin = log_origin(reader)
             for connection, stamp, raw in reader.messages():
                 counts[connection.topic] += 1
                 t = (stamp - origin) * 1e-9
                 end = max(end, t)
-                topic = connection.topic
-                if topic not in wanted:
-                    continue
-                msg = store.deserialize_cdr(raw, connection.msgtype)
-                for var, b in status.get(topic, []):
-                    if b.status.selects(msg):
-                        rec.set(var, t, b.status.read(msg))
-                        if var in sensors:
-                            reports[var].append(t)
-                for var, b in command.get(topic, []):
-                    if getattr(msg, "requester", None) == controller and b.command is not None and b.command.selects(msg):
-                        rec.set(requested(var), t, b.command.read(msg))
-                if topic == risk:
-                    for name, phase in zip(msg.factor_names, msg.phases, strict=True):
-                        if name in phase_var:
-                            rec.set(phase_var[name], t, int(phase))
-                elif topic == accidents_topic:
-                    accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
-                                      "bodies": list(msg.bodies), "description": msg.description})
-                    rec.set(ACCIDENTS, t, len(accidents))
-                elif topic == region_topic:
-                    person = persons.setdefault(msg.body_id, _Recorder({}))
-                    region = int(msg.region) if msg.entered else None
-                    if region is not None:
-                        person.set(REGION, t, region)
-                elif topic == process_topic and msg.cycle_completed:
-                    rec.set(CYCLE, t, 1)
+                if connection.topic in feed.expected:
+                    feed.message(connection.topic, t, store.deserialize_cdr(raw, connection.msgtype))
     except BadBag:
         raise
     except Exception as exc:  # noqa: BLE001 - rosbags and its storage plugins raise many kinds
@@ -171,7 +213,7 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
                      f"{type(exc).__name__}: {exc}") from None
     if not any(counts.values()):
         raise BadBag(f"{bag}: expected a bag with messages, found none")
-    absent = {var: topic for var, topic in source.items() if topic not in counts}
-    values = {var: points for var, points in rec.values.items() if var not in absent}
-    return Trace(str(bag), end, values, {p: r.values.get(REGION, []) for p, r in persons.items()}, reports,
-                 accidents, dict(counts), absent, rec.reported)
+    absent = {var: topic for var, topic in feed.source.items() if topic not in counts}
+    values = {var: points for var, points in feed.rec.values.items() if var not in absent}
+    return Trace(str(bag), end, values, {p: r.values.get(REGION, []) for p, r in feed.persons.items()}, feed.reports,
+                 feed.accidents, dict(counts), absent, feed.rec.reported)
