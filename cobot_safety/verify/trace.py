@@ -173,7 +173,10 @@ class TraceFeed:
                 person = self.persons[msg.body_id] = _Recorder(
                     {}, self.keep, None if listen is None else (lambda _v, at, value, who=msg.body_id: listen(who, at, value)))
             if msg.entered:
+                first = REGION not in person.values  # a first value starts the person's line, and tells no listener
                 person.set(REGION, t, int(msg.region))
+                if first and self.person_listener is not None:
+                    self.person_listener(msg.body_id, t, int(msg.region))
         elif topic == self.process_topic and msg.cycle_completed:
             rec.set(CYCLE, t, 1)
 
