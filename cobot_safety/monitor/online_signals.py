@@ -98,6 +98,8 @@ class OnlineSignals:
             self.lines[name] = AtomLine(True)
         for name in self.requests:
             self.lines[name] = AtomLine(False)
+        self.open_lines = set(self.lines)  # the lines with open points: only these are closed by settle
+        self.open_history: set[str] = set()  # the variables with recent points to forget
 
     def _needs(self, cell: Cell, d: Definition, variables: set[str]) -> set[str]:
         """As Signals.needs: the variables a definition reads, the risk model's predicates expanded."""
@@ -115,11 +117,16 @@ class OnlineSignals:
         return out - {HLOC}
 
     # -- the feed's listeners ----------------------------------------------------------------------
+    def _rewrite(self, name: str, points: list[Point]) -> None:
+        self.lines[name].rewrite(points)
+        self.open_lines.add(name)
+
     def _variable(self, var: str, t: float, value: int) -> None:
         self.recent.setdefault(var, []).append((t, value))
+        self.open_history.add(var)
         for name, v in self.requests.items():
             if v == var:
-                self.lines[name].rewrite([(t, True), (t + PULSE, False)])
+                self._rewrite(name, [(t, True), (t + PULSE, False)])
         for name in self.readers.get(var, ()):
             self._reevaluate(name, t)
 
@@ -132,7 +139,7 @@ class OnlineSignals:
     def _report(self, sensor: str, t: float) -> None:
         for name, s in self.alive.items():
             if s == sensor:
-                self.lines[name].rewrite([(t, True)])
+                self._rewrite(name, [(t, True)])
                 self.last_report[sensor] = t
 
     # -- definitions -------------------------------------------------------------------------------
@@ -145,7 +152,7 @@ class OnlineSignals:
         self._evaluate(name, sorted(times))
 
     def _evaluate(self, name: str, times: list[float]) -> None:
-        self.lines[name].rewrite([(t, self._value(name, t)) for t in times])
+        self._rewrite(name, [(t, self._value(name, t)) for t in times])
 
     def _value(self, name: str, t: float) -> bool:
         d = self.defs[name]
@@ -166,15 +173,26 @@ class OnlineSignals:
         for name, sensor in self.alive.items():
             last = self.last_report[sensor]
             if self.lines[name].value() and now - last > self.alive_within + 1e-9:
-                self.lines[name].rewrite([(last + self.alive_within, False)])
+                self._rewrite(name, [(last + self.alive_within, False)])
 
     def settle(self, now: float) -> dict[str, list[Point]]:
         """Close every point before ``now`` (minus OPEN) and return them per signal; forget old history."""
         before = now - OPEN
-        for history in (*self.recent.values(), *self.persons.values()):
+        for var in self.open_history:
+            history = self.recent[var]
             while len(history) > 1 and history[1][0] < before:
                 del history[0]
-        return {name: done for name, line in self.lines.items() if (done := line.close(before))}
+        self.open_history = {v for v in self.open_history if len(self.recent[v]) > 1}
+        for history in self.persons.values():
+            while len(history) > 1 and history[1][0] < before:
+                del history[0]
+        out = {}
+        for name in self.open_lines:
+            done = self.lines[name].close(before)
+            if done:
+                out[name] = done
+        self.open_lines = {n for n in self.open_lines if self.lines[n].open}
+        return out
 
     def message(self, topic: str, t: float, msg: Any) -> None:
         self.feed.message(topic, t, msg)
