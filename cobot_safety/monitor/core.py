@@ -44,6 +44,7 @@ class Monitor:
         for i, o in enumerate(self.online):
             for a in o.atoms:
                 self.by_atom.setdefault(a, []).append(i)
+        self.windowed = [i for i, o in enumerate(self.online) if o.horizon > 0]  # decided with a delay: ticked
         self.now = 0.0
         self.end = 0.0
         self.messages = 0
@@ -72,8 +73,6 @@ class Monitor:
         self.signals.advance(now)
         self.now, self.end = max(self.now, now), max(self.end, now)
         closed = self.signals.settle(now)
-        if not closed:
-            return
         touched: dict[int, list[tuple[float, str, bool]]] = {}
         for atom, points in closed.items():
             for i in self.by_atom.get(atom, ()):
@@ -83,8 +82,15 @@ class Monitor:
             prop = self.properties[i]
             before = prop.status
             prop.points(points, now - OPEN)
-            if prop.status != before:
+            if prop.status is not before:
                 self.changes.append(Change(prop.online.prop.name, prop.status))
+        for i in self.windowed:
+            prop = self.properties[i]
+            if prop.status.state == "OPEN" and i not in touched:
+                before = prop.status
+                prop.tick(now - OPEN)
+                if prop.status is not before:
+                    self.changes.append(Change(prop.online.prop.name, prop.status))
 
     def take_changes(self) -> list[Change]:
         out, self.changes = self.changes, []

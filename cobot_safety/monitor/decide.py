@@ -3,11 +3,11 @@
 A row is the value of every signal of the property at one of their change
 points (the verifier's key times).  Each kind keeps only what is still open:
 
-* BOUNDED: the rows of the last two windows.  A key is decided once rows up to
+* BOUNDED: the rows of the last window.  A key is decided once rows up to
   ``key + horizon + 2 dt`` are closed (mtl's pivots reach ``dt`` past a
-  window); then the window before it no longer matters.  Decisions run in
-  batches of at least one horizon, so each row is evaluated a bounded number
-  of times: amortised constant work per row.
+  window); then the window before it no longer matters.  The window is
+  evaluated at each new row and when an open obligation comes due, never
+  over the prefix: a message that changes none of its signals costs nothing.
 * UNTIL: the earliest obligation still waiting (all later ones end with it).
 * EVENTUALLY: nothing but whether p was seen.
 
@@ -67,7 +67,12 @@ class PropertyMonitor:
                 self.values[points[i][1]] = points[i][2]
                 i += 1
             self._row((t, dict(self.values)))
-        self._decide(settled)
+        self._decide(settled, fresh=True)
+
+    def tick(self, settled: float) -> None:
+        """The stream went on without a change of this property's signals: decide what came due."""
+        if self.online.kind is Kind.BOUNDED and self.margin and self.status.state == "OPEN":
+            self._decide(settled, fresh=False)
 
     def _row(self, row: Row) -> None:
         self.rows.append(row)
@@ -98,8 +103,13 @@ class PropertyMonitor:
                 return
             if self.pending is None:
                 self.pending = t
-        self.status = (Status("OPEN", open_since=self.pending, what=f"{_text(o.goal)} before {_text(o.keep, True)}")
-                       if self.pending is not None else Status("HOLDING"))
+        self._set(Status("OPEN", open_since=self.pending, what=f"{_text(o.goal)} before {_text(o.keep, True)}")
+                  if self.pending is not None else Status("HOLDING"))
+
+    def _set(self, status: Status) -> None:
+        """A new status object only when it differs: the monitor reports a change by identity."""
+        if status != self.status:
+            self.status = status
 
     def _fail(self, at: float, known: float) -> None:
         self.status = Status("FAIL", first_violation=round(at, 7), known_at=known)
@@ -108,10 +118,11 @@ class PropertyMonitor:
     # -- bounded windows -------------------------------------------------------------------------------------
     def _start(self, before: float) -> int:
         """The index of the last row at or before ``before`` (0 if none)."""
-        times = [r[0] for r in self.rows]
-        return max(bisect.bisect_right(times, before) - 1, 0)
+        return max(bisect.bisect_right(self.rows, before, key=lambda r: r[0]) - 1, 0)
 
-    def _decide(self, settled: float) -> None:
+    def _decide(self, settled: float, fresh: bool) -> None:
+        """Decide the keys ``settled`` closes: at new rows (so the status is fresh) and when an open
+        obligation comes due; without either nothing can change."""
         if self.status.state == "FAIL":
             self._trim()
             return
@@ -119,8 +130,8 @@ class PropertyMonitor:
             self._trim()
             return
         upto = settled - self.margin
-        if upto - self.frontier < self.online.horizon:
-            return  # a batch of at least one window: each row is evaluated a bounded number of times
+        if not fresh and (self.status.open_since is None or upto <= self.status.open_since):
+            return  # nothing new, and nothing open came due  # a batch of at least one window: each row is evaluated a bounded number of times
         start = self._start(self.frontier - self.margin)
         signal = evaluate(self.online.body, self.rows[start:])
         first_open = None
@@ -133,8 +144,8 @@ class PropertyMonitor:
             first_open = t if first_open is None else first_open
             break
         self.frontier = max(self.frontier, upto)
-        self.status = (Status("OPEN", open_since=first_open, due=first_open + self.online.horizon,
-                              what=f"within {self.online.horizon:g} s") if first_open is not None else Status("HOLDING"))
+        self._set(Status("OPEN", open_since=first_open, due=first_open + self.online.horizon,
+                         what=f"within {self.online.horizon:g} s") if first_open is not None else Status("HOLDING"))
         self._trim()
 
     def _trim(self) -> None:
