@@ -83,6 +83,16 @@ class AccidentKind(IntEnum):
     WS = 2
 
 
+class MonitorState(IntEnum):
+    """What the online monitor knows of a property (MonitorVerdict.state)."""
+
+    HOLDING = 0
+    OPEN = 1
+    PASS = 2
+    FAIL = 3
+    INCONCLUSIVE = 4
+
+
 class WorkpiecePlace(IntEnum):
     """Where a workpiece event happened (WorkpieceEvent.place)."""
 
@@ -133,6 +143,7 @@ MESSAGE_CONSTANTS: dict[str, tuple[type[IntEnum], ...]] = {
     "OperatorNotification": (NotificationChannel, NotificationSignal),
     "RiskState": (FactorPhase,),
     "AccidentEvent": (AccidentKind,),
+    "MonitorVerdict": (MonitorState,),
     "WorkpieceEvent": (WorkpiecePlace, WorkpieceAction),
     "ProcessStatus": (),
     "SimStep": (StepKind,),

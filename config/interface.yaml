@@ -45,3 +45,6 @@ topics:
   # ground truth: only the twin knows it, the controller never reads it
   operator_region: {topic: truth/operator_region, type: cobot_msgs/msg/RegionEvent}
   accidents: {topic: truth/accidents, type: cobot_msgs/msg/AccidentEvent}
+  # the online monitor: the properties' verdicts while the cell runs, and as ROS diagnostics
+  monitor_verdicts: {topic: monitor/verdicts, type: cobot_msgs/msg/MonitorVerdict}
+  diagnostics: {topic: /diagnostics, type: diagnostic_msgs/msg/DiagnosticArray}

@@ -50,6 +50,8 @@ class Device:
     PROCESS_STATUS = "process_status"
     OPERATOR_REGION = "operator_region"
     ACCIDENTS = "accidents"
+    MONITOR_VERDICTS = "monitor_verdicts"
+    DIAGNOSTICS = "diagnostics"
 
 
 def _keys(cls: type) -> set[str]:
