@@ -90,6 +90,8 @@ def parser() -> argparse.ArgumentParser:
                    help="check the bag against the runtime properties and add the verdicts to the summary")
     p.add_argument("--props", type=Path, default=None,
                    help="the properties file for --verify (default config/properties/runtime.yaml; implies --verify)")
+    p.add_argument("--monitor", action="store_true",
+                   help="add the online monitor (runtime properties while the run goes on); its verdicts go into the summary")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.add_argument("--keep-summaries", type=Path, default=None, metavar="DIR",
                    help="keep every node's own summary (JSON) in this folder")
@@ -125,7 +127,8 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without),
         silence={f.node: f.at for f in faults if f.kind is FaultKind.SILENCE}, meta=meta,
-        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member))
+        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member),
+        monitor=bool(args.monitor), props=args.props)
     recorded = topics.remapped(args.remap)  # the names the bag holds
     checker = None
     if args.verify or args.props:

@@ -68,11 +68,12 @@ class Monitor:
         self.end = max(self.end, t)
         self.signals.message(topic, t, msg)
 
-    def advance(self, now: float) -> None:
-        """The stream reached ``now`` (a message of any topic, or a step of the clock): decide what that allows."""
+    def advance(self, now: float, complete: bool = False) -> None:
+        """The stream reached ``now`` (a message of any topic, or a step of the clock): decide what that allows.
+        ``complete``: every message up to ``now`` has been fed (a lockstep step's inbox), so ``now`` itself closes."""
         self.signals.advance(now)
         self.now, self.end = max(self.now, now), max(self.end, now)
-        closed = self.signals.settle(now)
+        closed = self.signals.settle(now + 2 * OPEN if complete else now)
         touched: dict[int, list[tuple[float, str, bool]]] = {}
         for atom, points in closed.items():
             for i in self.by_atom.get(atom, ()):
@@ -81,14 +82,14 @@ class Monitor:
             points.sort(key=lambda p: p[0])
             prop = self.properties[i]
             before = prop.status
-            prop.points(points, now - OPEN)
+            prop.points(points, now + OPEN if complete else now - OPEN)
             if prop.status is not before:
                 self.changes.append(Change(prop.online.prop.name, prop.status))
         for i in self.windowed:
             prop = self.properties[i]
             if prop.status.state == "OPEN" and i not in touched:
                 before = prop.status
-                prop.tick(now - OPEN)
+                prop.tick(now + OPEN if complete else now - OPEN)
                 if prop.status is not before:
                     self.changes.append(Change(prop.online.prop.name, prop.status))
 

@@ -16,6 +16,8 @@ from cobot_safety.sim.hosting import LED_FLAG, LIVE_FLAG
 
 CLOCK = "clock"
 SNOOPER = "snooper"
+MONITOR = "monitor"  # with --monitor: the runtime properties checked while the run goes on
+MONITOR_MODULE = "cobot_safety.monitor.node"
 
 # name -> module; the operators come from the scenario (one node per person).
 NODES: dict[str, str] = {
@@ -62,6 +64,8 @@ class GraphOptions:
     outside_members: list[str] = field(default_factory=list)  # nodes started elsewhere that join the lockstep run
     allow_model_mismatch: bool = False  # the controller runs a table synthesised from other model files
     live: bool = False  # every node live on the ROS clock; the clock node only leads the start and the end
+    monitor: bool = False  # the online monitor joins the run
+    props: Path | None = None  # the monitor's properties file (default: the shipped one)
 
 
 def operator_node_name(person: str) -> str:
@@ -101,6 +105,8 @@ def build(opts: GraphOptions, summaries: Path) -> list[Node]:
             if opts.snapshots is not None:
                 args += ["--snapshots", str(opts.snapshots)]
         nodes.append(Node(name, module, tuple(args)))
+    if opts.monitor:
+        nodes.append(Node(MONITOR, MONITOR_MODULE, (*common, *(["--props", str(opts.props)] if opts.props else []))))
     nodes = [n for n in nodes if n.name not in opts.without]
     members = [n.name for n in nodes] + list(opts.outside_members)
     clock_args = ["--members", ",".join(members), "--step", f"{opts.step:g}", "--rate", f"{opts.rate:g}",

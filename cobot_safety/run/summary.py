@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any
 from cobot_safety.config.location import ConfigNotFound, config_dir
 from cobot_safety.record.stamps import StampSkew
 from cobot_safety.run.bag_summary import FactorOutcome, read_bag
-from cobot_safety.run.graph import CLOCK, SNOOPER, Node
+from cobot_safety.run.graph import CLOCK, MONITOR, SNOOPER, Node
 from cobot_safety.run.outcome import RunOutcome
 from cobot_safety.run.plan import RunPlan
 
@@ -84,6 +84,7 @@ class RunSummary:
     died: dict[str, Death] = field(default_factory=dict)  # node -> its unplanned end; the run fails
     stamp_skew: dict[str, StampSkew] | None = None  # topic -> its messages stamped off their log time
     teardown_hangs: list[str] = field(default_factory=list)  # nodes that hung in teardown after a complete run
+    monitor: dict[str, Any] | None = None  # with --monitor: its final verdicts and when each FAIL was known
 
     @property
     def bag_read(self) -> bool:
@@ -114,6 +115,8 @@ class RunSummary:
             data["died"] = {k: {"how": d.how, "at": d.at} for k, d in self.died.items()}
         if self.teardown_hangs:
             data["teardown_hangs"] = list(self.teardown_hangs)
+        if self.monitor is not None:
+            data["monitor"] = self.monitor
         return data
 
     @classmethod
@@ -134,7 +137,7 @@ class RunSummary:
             verification=data.get("verification"),
             died={k: Death(d["how"], d["at"]) for k, d in data.get("died", {}).items()},
             stamp_skew=None if skew is None else {k: StampSkew.from_json(v) for k, v in skew.items()},
-            teardown_hangs=list(data.get("teardown_hangs", [])))
+            teardown_hangs=list(data.get("teardown_hangs", [])), monitor=data.get("monitor"))
 
     def figures(self) -> dict[str, Any]:
         """The JSON of FIGURES (null where the bag did not give one)."""
@@ -166,6 +169,10 @@ class RunSummary:
             out.append("  left the run: " + "; ".join(f"{k}: {v}" for k, v in self.dropped.items()))
         if self.teardown_hangs:
             out.append("  teardown hung after a complete run (not a failure): " + ", ".join(self.teardown_hangs))
+        if self.monitor is not None:
+            fails = ", ".join(f"{n} (first violation {t:.3f} s, known at {self.monitor['known_at'].get(n, float('nan')):.3f} s)"
+                              for n, t in self.monitor["first_violation"].items())
+            out.append(f"  monitor: {self.monitor['verdict']}" + (f": {fails}" if fails else ""))
         return out
 
 
@@ -202,6 +209,8 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
         wall_seconds=round(wall, 3), run_wall_seconds=round(run_wall, 3),
         real_time_factor=round(sim / run_wall, 2) if run_wall > 0 else None, dropped=clock.get("dropped", {}),
         killed=outcome.killed, died=_deaths(outcome, clock), teardown_hangs=list(outcome.teardown_hangs))
+    if MONITOR in common["nodes"]:
+        common["monitor"] = _monitor(_read(summaries / f"{MONITOR}.json"))
     if not (snooper.get("complete") and bag.exists()):
         return RunSummary(**common, recorded=snooper.get("recorded", {}), cycle_completed=False,
                           lost={"bag": "incomplete: the snooper did not finish"}), []
@@ -214,6 +223,16 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
                       safety_modes=read.safety_modes, hard_stops=read.hard_stops,
                       phase_changes=list(read.phase_changes), verification=verification,
                       stamp_skew=dict(read.stamp_skew)), report
+
+
+def _monitor(own: dict[str, Any]) -> dict[str, Any]:
+    """The monitor's verdicts as the run's summary gives them (empty when it wrote no summary)."""
+    verdicts = own.get("verdicts", [])
+    order = ("FAIL", "INCONCLUSIVE", "PASS")
+    overall = next((v for v in order if any(x["verdict"] == v for x in verdicts)), PASS) if verdicts else "NONE"
+    return {"verdict": overall, "properties": {v["name"]: v["verdict"] for v in verdicts},
+            "first_violation": {v["name"]: v["first_violation"] for v in verdicts if v["verdict"] == "FAIL"},
+            "known_at": dict(own.get("known_at", {})), "messages": own.get("messages", 0)}
 
 
 def _deaths(outcome: RunOutcome, clock: dict[str, Any]) -> dict[str, Death]:

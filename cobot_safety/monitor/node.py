@@ -1,0 +1,130 @@
+"""monitor: the runtime properties checked while the cell runs, with the offline verifier's verdicts.
+
+It subscribes to exactly the topics the verifier reads (the interface file,
+so a remapped or real cell works), feeds the monitor core in the order the
+recorder writes the bag (topic by topic, each in its canonical order), and
+publishes a MonitorVerdict on ``monitor/verdicts`` at every change and a
+DiagnosticArray on ``/diagnostics`` at every change and once a second.
+Lockstep it runs in the recorder's phase, when every message of the step has
+arrived, so a verdict is known within the step of its deciding message;
+live it turns on every arrival and on a 1 Hz timer.  Times are seconds from
+its first turn (a lockstep run's sim time; live, close to the bag's start).
+At the end (STOP, Ctrl-C) the verifier's finite-trace rule gives the final
+verdicts, which go into the node's summary (run_graph --monitor puts them
+into the run's).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+from cobot_safety.config.folder import ConfigFolder
+from cobot_safety.interface.topics import Device
+from cobot_safety.monitor.core import Monitor
+from cobot_safety.monitor.decide import Status
+from cobot_safety.monitor.outputs import diagnostic_array, final_status, verdict_message
+from cobot_safety.node_common import SAFETY_CONTROLLER, add_common
+from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
+from cobot_safety.sim.hosting import hosted_process
+from cobot_safety.sim.protocol import Phase
+from cobot_safety.sim.wire import sender_key
+
+DIAGNOSTICS_PERIOD_S = 1.0
+
+
+def _message_class(kind: str) -> Any:
+    module, _, name = kind.split("/")
+    return getattr(__import__(f"{module}.msg", fromlist=[name]), name)
+
+
+class MonitorNode(NodeCore):
+    phase = Phase.RECORD  # after every other phase of the step: its inbox is the step's whole stream
+    default_name = "monitor"
+
+    def __init__(self, args: argparse.Namespace, host: Any) -> None:
+        super().__init__(host)
+        from cobot_safety.verify.run import verify_plan
+
+        setup = ConfigFolder.shared(args.config)
+        self.monitor = Monitor(verify_plan(args.props, setup.topics, args.controller_name))
+        self.names: dict[str, str] = {}  # the subscription's resolved name -> the interface file's
+        self.several: set[str] = set()  # topics with several publishers: sorted by sender, as the recorder does
+        for topic, kind in sorted(self.monitor.topics.items()):
+            resolved = self.subscription(_message_class(kind), topic.lstrip("/"),
+                                         sort_key=lambda msg, name=topic: self._order(name, msg))
+            self.names[resolved] = topic
+        self.verdicts = self.publisher(_message_class("cobot_msgs/msg/MonitorVerdict"), setup.topic(Device.MONITOR_VERDICTS))
+        self.diagnostics = self.publisher(_message_class("diagnostic_msgs/msg/DiagnosticArray"), setup.topic(Device.DIAGNOSTICS))
+        self.factors = {o.prop.name: o.prop.factor for o in self.monitor.online}
+        self.origin: float | None = None
+        self.last_diagnostics: float | None = None
+        self.known: dict[str, float] = {}  # property -> the wall time (perf_counter) its latest change was published
+        self.final: list[Any] = []
+
+    def _order(self, topic: str, msg: Any) -> Any:
+        return sender_key(msg) if topic in self.several and hasattr(msg, "header") else 0
+
+    def live_timing(self) -> LiveTiming:
+        return LiveTiming(rate_hz=1.0 / DIAGNOSTICS_PERIOD_S, on_arrival=True)
+
+    def on_match(self, topics: list[tuple[str, str, int]]) -> None:
+        self.several = {self.names.get(t, t) for t, _, publishers in topics if publishers > 1}
+
+    def _feed(self, inbox: Inbox, now: float) -> None:
+        for topic, msg in sorted(inbox.everything(), key=lambda item: self.names.get(item[0], item[0])):
+            self.monitor.message(self.names.get(topic, topic), now, msg)
+
+    def on_step(self, step: StepInfo, inbox: Inbox) -> None:
+        if self.origin is None:
+            self.origin = step.stamp_s
+        now = step.stamp_s - self.origin
+        self._feed(inbox, now)
+        self.monitor.advance(now, complete=step.heartbeat)  # a heartbeat turn has had every message up to it
+        changes = self.monitor.take_changes()
+        stamp = self.stamp()
+        for change in changes:
+            self.verdicts.publish(verdict_message(change.name, self.factors[change.name], change.status, stamp))
+        due = self.last_diagnostics is None or now - self.last_diagnostics >= DIAGNOSTICS_PERIOD_S - 1e-9
+        if changes or (due and step.heartbeat):
+            self.diagnostics.publish(diagnostic_array(self._statuses(), stamp))
+            self.last_diagnostics = now
+        wall = time.perf_counter()
+        for change in changes:
+            self.known[change.name] = wall
+
+    def _statuses(self) -> list[tuple[str, str | None, Status]]:
+        return [(n, self.factors[n], s) for n, s in self.monitor.statuses().items()]
+
+    def on_stop(self, inbox: Inbox, expected: dict[str, int]) -> None:
+        now = self.monitor.now
+        self._feed(inbox, now)
+        self.final = self.monitor.finish(now)
+
+    def summary(self) -> dict[str, Any]:
+        statuses = self.monitor.statuses()
+        verdicts = self.final or []
+        return {**super().summary(), "messages": self.monitor.messages,
+                "verdicts": [v.to_json() for v in verdicts],
+                "known_at": {n: s.known_at for n, s in statuses.items() if s.state == "FAIL"},
+                "statuses": {v.name: final_status(v, statuses[v.name]).state for v in verdicts}}
+
+
+NODE = MonitorNode
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
+    parser.add_argument("--props", type=Path, default=None, help="the properties file (default: config/properties/runtime.yaml)")
+    parser.add_argument("--controller-name", default=SAFETY_CONTROLLER, help="the node name of the safety controller")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    return hosted_process(build_parser(), MonitorNode, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
