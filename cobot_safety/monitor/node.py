@@ -61,7 +61,7 @@ class MonitorNode(NodeCore):
         self.factors = {o.prop.name: o.prop.factor for o in self.monitor.online}
         self.origin: float | None = None
         self.last_diagnostics: float | None = None
-        self.known: dict[str, float] = {}  # property -> the wall time (perf_counter) its latest change was published
+        self.latencies: list[float] = []  # s: per turn with a change, its start to the diagnostics' publish
         self.final: list[Any] = []
 
     def _order(self, topic: str, msg: Any) -> Any:
@@ -78,6 +78,7 @@ class MonitorNode(NodeCore):
             self.monitor.message(self.names.get(topic, topic), now, msg)
 
     def on_step(self, step: StepInfo, inbox: Inbox) -> None:
+        started = time.perf_counter()
         if self.origin is None:
             self.origin = step.stamp_s
         now = step.stamp_s - self.origin
@@ -91,9 +92,8 @@ class MonitorNode(NodeCore):
         if changes or (due and step.heartbeat):
             self.diagnostics.publish(diagnostic_array(self._statuses(), stamp))
             self.last_diagnostics = now
-        wall = time.perf_counter()
-        for change in changes:
-            self.known[change.name] = wall
+        if changes:  # from the turn of the deciding message to the diagnostics that show it
+            self.latencies.append(time.perf_counter() - started)
 
     def _statuses(self) -> list[tuple[str, str | None, Status]]:
         return [(n, self.factors[n], s) for n, s in self.monitor.statuses().items()]
@@ -106,7 +106,7 @@ class MonitorNode(NodeCore):
     def summary(self) -> dict[str, Any]:
         statuses = self.monitor.statuses()
         verdicts = self.final or []
-        return {**super().summary(), "messages": self.monitor.messages,
+        return {**super().summary(), "messages": self.monitor.messages, "latencies_s": self.latencies,
                 "verdicts": [v.to_json() for v in verdicts],
                 "known_at": {n: s.known_at for n, s in statuses.items() if s.state == "FAIL"},
                 "statuses": {v.name: final_status(v, statuses[v.name]).state for v in verdicts}}
