@@ -83,7 +83,9 @@ class MonitorNode(NodeCore):
             self.origin = step.stamp_s
         now = step.stamp_s - self.origin
         self._feed(inbox, now)
-        self.monitor.advance(now, complete=step.heartbeat)  # a heartbeat turn has had every message up to it
+        # every message up to now has been fed: lockstep, the step's whole inbox; live, what arrived (a later
+        # arrival has a later stamp), so what this turn's messages decide is known in this turn
+        self.monitor.advance(now, complete=True)
         changes = self.monitor.take_changes()
         stamp = self.stamp()
         for change in changes:
@@ -101,11 +103,17 @@ class MonitorNode(NodeCore):
     def on_stop(self, inbox: Inbox, expected: dict[str, int]) -> None:
         now = self.monitor.now
         self._feed(inbox, now)
-        self.final = self.monitor.finish(now)
+        self._finish()
+
+    def _finish(self) -> list[Any]:
+        """The final verdicts, once: at STOP, or when the run ends without one (a live HALT, Ctrl-C)."""
+        if not self.final:
+            self.final = self.monitor.finish(self.monitor.now)
+        return self.final
 
     def summary(self) -> dict[str, Any]:
+        verdicts = self._finish()
         statuses = self.monitor.statuses()
-        verdicts = self.final or []
         return {**super().summary(), "messages": self.monitor.messages, "latencies_s": self.latencies,
                 "verdicts": [v.to_json() for v in verdicts],
                 "known_at": {n: s.known_at for n, s in statuses.items() if s.state == "FAIL"},

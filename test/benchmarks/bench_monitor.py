@@ -136,11 +136,31 @@ def live(out: Path) -> None:
         p50, p99 = lat[len(lat) // 2], lat[min(len(lat) - 1, round(0.99 * (len(lat) - 1)))]
         print(f"(c) live latency, deciding message's turn -> diagnostics published: p50 {p50 * 1e3:.2f} ms, "
               f"p99 {p99 * 1e3:.2f} ms, max {lat[-1] * 1e3:.2f} ms over {len(lat)} changes ({own['messages']} messages)")
+    print(f"    end to end, as the recorder received them: accident message -> first /diagnostics with no_accident "
+          f"ERROR: {_accident_to_error(out / 'live') * 1e3:.1f} ms (goal: within 20 ms)")
     offline = {v.name: v.verdict for v in verify(out / "live", shipped_plan()).verdicts}
     online = {v["name"]: v["verdict"] for v in own["verdicts"]}
     diff = {n: (offline[n], online.get(n)) for n in offline if offline[n] != online.get(n)}
     print(f"    live final verdicts vs the verifier on the run's bag: {len(offline) - len(diff)} equal, {len(diff)} "
           f"different {diff or ''}; FAIL known at {own['known_at']}")
+
+
+def _accident_to_error(bag: Path) -> float:
+    """Log time of the first /diagnostics showing no_accident as ERROR minus that of the first accident (s)."""
+    from rosbags.rosbag2 import Reader
+
+    from cobot_safety.record.bags import typestore
+
+    store, accident = typestore(), None
+    with Reader(bag) as reader:
+        for c, stamp, raw in reader.messages():
+            if c.topic == "/truth/accidents" and accident is None:
+                accident = stamp
+            elif c.topic == "/diagnostics" and accident is not None:
+                msg = store.deserialize_cdr(raw, c.msgtype)
+                if any(st.name == "monitor: no_accident" and st.level == 2 for st in msg.status):
+                    return (stamp - accident) * 1e-9
+    return float("nan")
 
 
 def main() -> None:
