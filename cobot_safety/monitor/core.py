@@ -73,7 +73,18 @@ class Monitor:
         ``complete``: every message up to ``now`` has been fed (a lockstep step's inbox), so ``now`` itself closes."""
         self.signals.advance(now)
         self.now, self.end = max(self.now, now), max(self.end, now)
-        closed = self.signals.settle(now + 2 * OPEN if complete else now)
+        settled = now + OPEN if complete else now - OPEN
+        touched = self._dispatch(self.signals.settle(settled + OPEN), settled)
+        for i in self.windowed:
+            prop = self.properties[i]
+            if prop.status.state == "OPEN" and i not in touched:
+                before = prop.status
+                prop.tick(settled)
+                if prop.status is not before:
+                    self.changes.append(Change(prop.online.prop.name, prop.status))
+
+    def _dispatch(self, closed: dict[str, list[tuple[float, bool]]], settled: float) -> set[int]:
+        """Hand the closed change points to the properties that name them; the properties touched."""
         touched: dict[int, list[tuple[float, str, bool]]] = {}
         for atom, points in closed.items():
             for i in self.by_atom.get(atom, ()):
@@ -82,16 +93,10 @@ class Monitor:
             points.sort(key=lambda p: p[0])
             prop = self.properties[i]
             before = prop.status
-            prop.points(points, now + OPEN if complete else now - OPEN)
+            prop.points(points, settled)
             if prop.status is not before:
                 self.changes.append(Change(prop.online.prop.name, prop.status))
-        for i in self.windowed:
-            prop = self.properties[i]
-            if prop.status.state == "OPEN" and i not in touched:
-                before = prop.status
-                prop.tick(now + OPEN if complete else now - OPEN)
-                if prop.status is not before:
-                    self.changes.append(Change(prop.online.prop.name, prop.status))
+        return set(touched)
 
     def take_changes(self) -> list[Change]:
         out, self.changes = self.changes, []
@@ -104,14 +109,7 @@ class Monitor:
         """The verdicts of the whole stream (the end: a STOP, Ctrl-C, the bag's last message)."""
         end = self.end if end is None else max(end, self.end)
         self.signals.advance(end)
-        closed = self.signals.settle(float("inf"))
-        touched: dict[int, list[tuple[float, str, bool]]] = {}
-        for atom, points in closed.items():
-            for i in self.by_atom.get(atom, ()):
-                touched.setdefault(i, []).extend((t, atom, v) for t, v in points)
-        for i, points in touched.items():
-            points.sort(key=lambda p: p[0])
-            self.properties[i].points(points, end - OPEN)
+        self._dispatch(self.signals.settle(float("inf")), end - OPEN)
         return [p.finish(end) for p in self.properties]
 
     def change_points(self) -> int:

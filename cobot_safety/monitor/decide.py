@@ -55,7 +55,7 @@ class PropertyMonitor:
         self.margin = online.horizon + 2 * DT if online.horizon > 0 else 0.0
         self.status = Status("HOLDING")
         self.pending: float | None = None  # UNTIL: the earliest waiting obligation
-        self.after_context: float | None = None  # a decided FAIL still collects rows after it for its context
+        self.after_context = 0  # rows kept after a decided FAIL's violation, for its context
 
     # -- rows ----------------------------------------------------------------------------------------------
     def points(self, points: list[tuple[float, str, bool]], settled: float) -> None:
@@ -75,6 +75,10 @@ class PropertyMonitor:
             self._decide(settled, fresh=False)
 
     def _row(self, row: Row) -> None:
+        if self.status.state == "FAIL" and self.after_context >= CONTEXT:
+            return  # decided, and its context complete: nothing more to keep
+        if self.status.state == "FAIL" and row[0] > (self.status.first_violation or 0.0):
+            self.after_context += 1
         self.rows.append(row)
         if len(self.first_rows) <= CONTEXT:
             self.first_rows.append(row)
@@ -113,7 +117,7 @@ class PropertyMonitor:
 
     def _fail(self, at: float, known: float) -> None:
         self.status = Status("FAIL", first_violation=round(at, 7), known_at=known)
-        self.after_context = at
+        self.after_context = sum(1 for t, _ in self.rows if t > at)
 
     # -- bounded windows -------------------------------------------------------------------------------------
     def _start(self, before: float) -> int:
@@ -151,8 +155,7 @@ class PropertyMonitor:
     def _trim(self) -> None:
         """Forget rows no decision or context needs any more."""
         if self.status.state == "FAIL":
-            assert self.after_context is not None
-            return  # rows after the violation are kept for its context (a few) by finish's slice
+            return  # the rows around the violation are its context; _row stops adding once it is complete
         if self.online.kind is Kind.BOUNDED and self.margin:
             keep_from = self._start(self.frontier - self.margin)
         elif self.online.kind is Kind.UNTIL and self.pending is not None:
