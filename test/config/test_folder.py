@@ -67,8 +67,8 @@ def test_a_shared_folder_is_read_afresh_once_a_file_is_edited(tmp_path, monkeypa
     assert ConfigFolder.installed().nodes is settings  # the plan and the nodes of a run parse once
     assert ConfigFolder.installed() is not ConfigFolder.installed()
     nodes = folder / "nodes.yaml"
-    stat = nodes.stat()
-    os.utime(nodes, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
+    newest = max(p.stat().st_mtime_ns for p in folder.rglob("*") if p.is_file())  # the copy keeps each file's time
+    os.utime(nodes, ns=(nodes.stat().st_atime_ns, newest + 10**9))
     assert ConfigFolder.shared().nodes is not settings
     assert ConfigFolder.installed().nodes is not settings
 
