@@ -135,6 +135,11 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         from cobot_safety.verify.run import verify_plan
 
         checker = verify_plan(args.props, recorded)
+    if args.monitor:  # a properties file the monitor cannot evaluate online is refused before any node starts
+        from cobot_safety.monitor.fragment import online_properties
+        from cobot_safety.verify.run import verify_plan
+
+        online_properties((checker or verify_plan(args.props, recorded)).properties)
     return RunPlan(graph, recorded, scenario.name, faults, checker, engine=engine(args),
                    remaps=tuple(args.remap),
                    discovery_timeout_s=DISCOVERY_TIMEOUT_S if args.discovery_timeout is None else args.discovery_timeout,

@@ -71,3 +71,12 @@ def test_the_command_prints_the_verifiers_report(story_bag, capsys) -> None:
     strip = [line.split("; ")[0] if i == 0 else line for i, line in enumerate(replayed.splitlines())]
     assert strip == [line.split("; ")[0] if i == 0 else line for i, line in enumerate(verified.splitlines())]
     assert "FAIL         hrw_mitigated [HRW]: first violation at 3.40 s" in replayed
+
+
+def test_run_graph_with_the_monitor_refuses_such_a_file_before_any_node_starts(tmp_path, capsys) -> None:
+    from cobot_safety.run_graph import main as run_graph
+
+    path = _props(tmp_path, "G(X(no_accident))")
+    assert run_graph(["--engine", "direct", "--monitor", "--props", str(path), "--bag", str(tmp_path / "bag")]) == 2
+    assert f"{path}:6: properties.p0.formula: expected a formula the monitor can evaluate online" in capsys.readouterr().err
+    assert not (tmp_path / "bag").exists()
