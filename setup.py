@@ -68,6 +68,8 @@ setup(
             "cobot-process-controller = cobot_twin.nodes.process_node:main",
             "cobot-snooper = cobot_safety.record.snooper:main",
             "cobot-verify = cobot_safety.verify.__main__:main",
+            "cobot-monitor = cobot_safety.monitor.__main__:main",
+            "cobot-monitor-node = cobot_safety.monitor.node:main",
         ],
     },
 )

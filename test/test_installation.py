@@ -38,6 +38,8 @@ def test_expected_console_scripts_are_declared() -> None:
         "cobot-safety-controller",
         "cobot-process-controller",
         "cobot-snooper",
+        "cobot-monitor",
+        "cobot-monitor-node",
     } <= names
 
 

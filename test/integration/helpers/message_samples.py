@@ -90,6 +90,17 @@ def samples() -> dict[str, Any]:
             safety_mode=m.SafetyModeRequest.SSMON,
             description="sparks reached the operator",
         ),
+        "MonitorVerdict": m.MonitorVerdict(
+            header=_header(15),
+            property="hrw_detected",
+            factor="HRW",
+            state=m.MonitorVerdict.FAIL,
+            first_violation=3.1,
+            known_at=3.625,
+            open_since=2.875,
+            due=3.5,
+            obligation="within 0.5 s",
+        ),
         "WorkpieceEvent": m.WorkpieceEvent(
             header=_header(11),
             actor_id="robot",
