@@ -8,7 +8,9 @@ DiagnosticArray on ``/diagnostics`` at every change and once a second.
 Lockstep it runs in the recorder's phase, when every message of the step has
 arrived, so a verdict is known within the step of its deciding message;
 live it turns on every arrival and on a 1 Hz timer.  Times are seconds from
-its first turn (a lockstep run's sim time; live, close to the bag's start).
+its first turn (a lockstep run's sim time) or, live, from its first message after the
+lead's START: the bag's start, which the verifier counts from, is the recorder's receive time of
+the run's first message.
 At the end (STOP, Ctrl-C) the verifier's finite-trace rule gives the final
 verdicts, which go into the node's summary (run_graph --monitor puts them
 into the run's).
@@ -60,6 +62,7 @@ class MonitorNode(NodeCore):
         self.diagnostics = self.publisher(_message_class("diagnostic_msgs/msg/DiagnosticArray"), setup.topic(Device.DIAGNOSTICS))
         self.factors = {o.prop.name: o.prop.factor for o in self.monitor.online}
         self.origin: float | None = None
+        self.live_start: float | None = None  # live: the lead's START (ROS time)
         self.last_diagnostics: float | None = None
         self.latencies: list[float] = []  # s: per turn with a change, its start to the diagnostics' publish
         self.final: list[Any] = []
@@ -73,6 +76,19 @@ class MonitorNode(NodeCore):
     def on_match(self, topics: list[tuple[str, str, int]]) -> None:
         self.several = {self.names.get(t, t) for t, _, publishers in topics if publishers > 1}
 
+    def on_start(self, stamp_s: float) -> None:
+        self.live_start = stamp_s
+
+    def _origin(self, step: StepInfo, inbox: Inbox) -> float | None:
+        """Where the times count from.  Lockstep: the first step (sim time, the bag's).  Live: the bag's start
+        is the log time of its first message, the recorder's receive time; the nearest this node has is its own
+        receive time of the first message after START (not START itself, some 10-20 ms earlier, nor a timer
+        turn before any message).  The bag's first message may be of a topic the monitor does not read (the
+        robot's /joint_states, a millisecond or two earlier in the same turn of the robot)."""
+        if self.live_start is None:
+            return step.stamp_s
+        return step.stamp_s if inbox.everything() else None
+
     def _feed(self, inbox: Inbox, now: float) -> None:
         for topic, msg in sorted(inbox.everything(), key=lambda item: self.names.get(item[0], item[0])):
             self.monitor.message(self.names.get(topic, topic), now, msg)
@@ -80,8 +96,8 @@ class MonitorNode(NodeCore):
     def on_step(self, step: StepInfo, inbox: Inbox) -> None:
         started = time.perf_counter()
         if self.origin is None:
-            self.origin = step.stamp_s
-        now = step.stamp_s - self.origin
+            self.origin = self._origin(step, inbox)
+        now = 0.0 if self.origin is None else step.stamp_s - self.origin
         self._feed(inbox, now)
         # every message up to now has been fed: lockstep, the step's whole inbox; live, what arrived (a later
         # arrival has a later stamp), so what this turn's messages decide is known in this turn
@@ -114,7 +130,7 @@ class MonitorNode(NodeCore):
     def summary(self) -> dict[str, Any]:
         verdicts = self._finish()
         statuses = self.monitor.statuses()
-        return {**super().summary(), "messages": self.monitor.messages, "latencies_s": self.latencies,
+        return {**super().summary(), "origin_s": self.origin, "messages": self.monitor.messages, "latencies_s": self.latencies,
                 "verdicts": [v.to_json() for v in verdicts],
                 "known_at": {n: s.known_at for n, s in statuses.items() if s.state == "FAIL"},
                 "statuses": {v.name: final_status(v, statuses[v.name]).state for v in verdicts}}

@@ -155,6 +155,10 @@ class NodeCore:
     def on_match(self, topics: list[tuple[str, str, int]]) -> None:
         """The run's topics (name, type, publishers), once known (the recorder subscribes to them)."""
 
+    def on_start(self, stamp_s: float) -> None:
+        """Live: the lead said START (or, without a lead, the node began) at ROS time ``stamp_s``; the
+        recorder begins the bag (the monitor counts its times from its first message after it)."""
+
     def on_poll(self) -> None:
         """Called often from the spin loop (the recorder looks for new topics in the graph)."""
 

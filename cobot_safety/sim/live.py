@@ -63,8 +63,9 @@ class LiveHost(HostNode):
     # ------------------------------------------------------------ turns
     def start(self) -> None:
         """Begin: the timer, and turns on arrival."""
-        assert self.timing is not None
+        assert self.timing is not None and self.core is not None
         self._running = True
+        self.core.on_start(self.get_clock().now().nanoseconds * 1e-9)
         if self.timing.rate_hz is not None:
             self._timer = self.create_timer(1.0 / self.timing.rate_hz, self._tick)
         if self.timing.on_arrival and any(self._buffers.values()):
