@@ -1,6 +1,6 @@
 """The online monitor against the offline verifier, at volume, and its speed and latency.
 
-    .venv/bin/python test/benchmarks/bench_monitor.py [--campaign DIR] [--tests 100] [--skip-live]
+    .venv/bin/python test/benchmarks/bench_monitor.py [--campaign DIR] [--tests 100] [--skip-live | --live-only]
 
 (a) Equality: a U campaign of ``--tests`` tests (``--engine direct``; or the bags of an
     existing campaign folder with ``--campaign``), MU and ``--controller none`` runs (seeds
@@ -9,9 +9,11 @@
     whole verdict, context and obligation included).  Prints the counts equal / different.
 (b) Speed: events per second of one monitor with every property, on each bag's messages
     (deserialised beforehand: the monitor's own cost, not rosbags').
-(c) Latency, live: ``run_graph --live --compose --monitor --controller none``; from the turn of
-    the deciding message to the publish of the diagnostics that show it (p50 / p99), and the
-    final verdicts against the verifier on that run's bag.
+(c) Live: ``run_graph --live --compose --monitor`` for U, U with ``--controller none`` and MU:
+    the final verdicts against the verifier on that run's bag, and the first violations'
+    differences (live timing: the monitor's receive times against the recorder's); for
+    ``--controller none`` the latency from the turn of the deciding message to the publish
+    of the diagnostics that show it (p50 / p99), and the accident to its ERROR, end to end.
 Not collected by pytest (a benchmark, minutes long).
 """
 
@@ -115,34 +117,69 @@ def speed(bags: list[Path]) -> None:
           f"{statistics.median(rates):,.0f}); goal 50,000/s")
 
 
-def live(out: Path) -> None:
+LIVE_RUNS = {"U": (), "U-none": ("--controller", "none"), "MU": ("--scenario", "MU")}
+
+
+def _live_run(out: Path, name: str, args: tuple[str, ...]) -> dict | None:
+    """One ``run_graph --live --compose --monitor`` run; the monitor's own summary (None: it has none)."""
     from cobot_safety.launch.child_env import child_environment
     from cobot_safety.launch.domain import lease_domain_id
-    from cobot_safety.verify.run import shipped_plan, verify
 
     with lease_domain_id() as lease:
         env = child_environment(sys.executable, lease.domain_id)
         done = subprocess.run([sys.executable, "-m", "cobot_safety.run_graph", "--live", "--compose", "--monitor",
-                               "--controller", "none", "--sim-limit", "30", "--json", "--bag", str(out / "live"),
-                               "--keep-summaries", str(out / "live-summaries"), "--domain-id", str(lease.domain_id)],
+                               *args, "--json", "--bag", str(out / name), "--keep-summaries", str(out / f"{name}-summaries"),
+                               "--domain-id", str(lease.domain_id)],
                               capture_output=True, text=True, cwd=REPO, env=env, check=False)
-    own_file = out / "live-summaries" / "monitor.json"
+    own_file = out / f"{name}-summaries" / "monitor.json"
     if not own_file.is_file():
-        print(f"(c) live run: no monitor summary (exit {done.returncode}): {done.stderr[-1500:]}")
-        return
-    own = json.loads(own_file.read_text())
-    lat = sorted(own["latencies_s"])
-    if lat:
-        p50, p99 = lat[len(lat) // 2], lat[min(len(lat) - 1, round(0.99 * (len(lat) - 1)))]
-        print(f"(c) live latency, deciding message's turn -> diagnostics published: p50 {p50 * 1e3:.2f} ms, "
-              f"p99 {p99 * 1e3:.2f} ms, max {lat[-1] * 1e3:.2f} ms over {len(lat)} changes ({own['messages']} messages)")
-    print(f"    end to end, as the recorder received them: accident message -> first /diagnostics with no_accident "
-          f"ERROR: {_accident_to_error(out / 'live') * 1e3:.1f} ms (goal: within 20 ms)")
-    offline = {v.name: v.verdict for v in verify(out / "live", shipped_plan()).verdicts}
-    online = {v["name"]: v["verdict"] for v in own["verdicts"]}
-    diff = {n: (offline[n], online.get(n)) for n in offline if offline[n] != online.get(n)}
-    print(f"    live final verdicts vs the verifier on the run's bag: {len(offline) - len(diff)} equal, {len(diff)} "
-          f"different {diff or ''}; FAIL known at {own['known_at']}")
+        print(f"(c) live {name}: no monitor summary (exit {done.returncode}): {done.stderr[-1500:]}")
+        return None
+    return json.loads(own_file.read_text())
+
+
+def _live_against_verifier(out: Path, name: str, own: dict) -> None:
+    """The monitor's final verdicts and first violations against the verifier on the run's bag."""
+    from cobot_safety.verify.run import shipped_plan, verify
+
+    offline = {v.name: v for v in verify(out / name, shipped_plan()).verdicts}
+    online = {v["name"]: v for v in own["verdicts"]}
+    diff = {n: (v.verdict, online[n]["verdict"] if n in online else None) for n, v in offline.items()
+            if n not in online or online[n]["verdict"] != v.verdict}
+    offsets = {n: online[n]["first_violation"] - v.first_violation for n, v in offline.items()
+               if v.first_violation is not None and n in online and online[n]["first_violation"] is not None}
+    worst = max((abs(d) for d in offsets.values()), default=0.0)
+    origin = (own["origin_s"] - _bag_start_s(out / name)) * 1e3
+    print(f"(c) live {name}: final verdicts vs the verifier on the run's bag: {len(offline) - len(diff)} equal, "
+          f"{len(diff)} different {diff or ''}; first violations (monitor - verifier): "
+          f"{', '.join(f'{n} {d * 1e3:+.1f} ms' for n, d in sorted(offsets.items())) or 'none'}"
+          f" (max |diff| {worst * 1e3:.1f} ms); the monitor's origin - the bag's start: {origin:+.2f} ms; FAIL known at {own['known_at']}", flush=True)
+
+
+def live(out: Path) -> None:
+    for name, args in LIVE_RUNS.items():
+        own = _live_run(out, name, args)
+        if own is None:
+            continue
+        _live_against_verifier(out, name, own)
+        if name != "U-none":
+            continue
+        lat = sorted(own["latencies_s"])
+        if lat:
+            p50, p99 = lat[len(lat) // 2], lat[min(len(lat) - 1, round(0.99 * (len(lat) - 1)))]
+            print(f"    live latency, deciding message's turn -> diagnostics published: p50 {p50 * 1e3:.2f} ms, "
+                  f"p99 {p99 * 1e3:.2f} ms, max {lat[-1] * 1e3:.2f} ms over {len(lat)} changes ({own['messages']} messages)")
+        print(f"    end to end, as the recorder received them: accident message -> first /diagnostics with no_accident "
+              f"ERROR: {_accident_to_error(out / name) * 1e3:.1f} ms (goal: within 20 ms)")
+
+
+def _bag_start_s(bag: Path) -> float:
+    from rosbags.rosbag2 import Reader
+
+    from cobot_safety.record.bags import log_origin
+
+    with Reader(bag) as reader:
+        return log_origin(reader) * 1e-9
 
 
 def _accident_to_error(bag: Path) -> float:
@@ -168,9 +205,13 @@ def main() -> None:
     p.add_argument("--campaign", type=Path, default=None, help="the bags of this campaign folder (default: run one)")
     p.add_argument("--tests", type=int, default=100)
     p.add_argument("--skip-live", action="store_true")
+    p.add_argument("--live-only", action="store_true", help="only (c): the live runs against the verifier")
     args = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench-monitor-") as tmp:
         out = Path(tmp)
+        if args.live_only:
+            live(out)
+            return
         bags = make_bags(out, args.tests, args.campaign)
         compare(bags)
         speed(bags)
