@@ -94,6 +94,8 @@ def parser() -> argparse.ArgumentParser:
                    help="check the bag against the runtime properties and add the verdicts to the summary")
     p.add_argument("--props", type=Path, default=None,
                    help="the properties file for --verify (default config/properties/runtime.yaml; implies --verify)")
+    p.add_argument("--monitor", action="store_true",
+                   help="add the online monitor (runtime properties while the run goes on); its verdicts go into the summary")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.add_argument("--keep-summaries", type=Path, default=None, metavar="DIR",
                    help="keep every node's own summary (JSON) in this folder")
@@ -129,7 +131,8 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         bag=bag, storage=args.storage, waits=waits,
         snapshots=args.snapshots, without=list(args.without),
         silence={f.node: f.at for f in faults if f.kind is FaultKind.SILENCE}, meta=meta,
-        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member), robot=args.robot)
+        process_status=topics[Device.PROCESS_STATUS].name, outside_members=list(args.member), robot=args.robot,
+        monitor=bool(args.monitor), props=args.props)
     remaps = [*args.remap, *(ur_remaps(folder) if args.robot == "ur" else [])]
     recorded = topics.remapped(remaps)  # the names the bag holds
     checker = None
@@ -137,6 +140,11 @@ def _options(args: argparse.Namespace, argv: list[str]) -> RunPlan:
         from cobot_safety.verify.run import verify_plan
 
         checker = verify_plan(args.props, recorded)
+    if args.monitor:  # a properties file the monitor cannot evaluate online is refused before any node starts
+        from cobot_safety.monitor.fragment import online_properties
+        from cobot_safety.verify.run import verify_plan
+
+        online_properties((checker or verify_plan(args.props, recorded)).properties)
     return RunPlan(graph, recorded, scenario.name, faults, checker, engine=engine(args),
                    remaps=tuple(remaps),
                    discovery_timeout_s=DISCOVERY_TIMEOUT_S if args.discovery_timeout is None else args.discovery_timeout,
