@@ -64,7 +64,8 @@ def test_a_killed_controller_stops_the_robot_through_the_safeguard_input(tmp_pat
 
 
 def test_the_ur_face_needs_dds() -> None:
-    from cobot_safety.run_graph import _refused, parser
+    from cobot_safety.run.option_checks import refused
+    from cobot_safety.run_graph import parser
 
-    problem = _refused(parser().parse_args(["--engine", "direct", "--robot", "ur"]))
+    problem = refused(parser().parse_args(["--engine", "direct", "--robot", "ur"]))
     assert problem is not None and "--robot ur" in problem and "services" in problem
