@@ -136,7 +136,12 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     assert all(m.classification == int(DistanceClass.FAR) for m in distances if stamp(m) < intrusion)
     # ...and the controller's answer, stamped after that scan and before the next one
     following = sent["scans"][first + 1]
+    # Before it, the bag may hold the start-up stop (the sensors were silent when the controller started)
+    # and the reset that lifted it, depending on when the recorder joined; nothing else.
     answers = [m for _t, _s, m in messages(bag, "/safety/mode_request") if m.requester == "safety_controller"]
+    before = [m for m in answers if stamp(m) < intrusion]
+    assert all("lost sensor" in m.reason or m.reason.startswith("reset:") for m in before), [(stamp(m), m.reason) for m in before]
+    answers = answers[len(before):]
     assert answers and intrusion <= stamp(answers[0]) < following, [(stamp(m), m.mode, m.reason) for m in answers]
     assert answers[0].mode == int(SafetyMode.PFLIM), answers[0].reason  # the shipped table mitigates HS so
     risk = [m for _t, _s, m in messages(bag, "/safety/risk_state")]
