@@ -42,6 +42,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from sensor_msgs.msg import LaserScan
 
 from cobot_safety.encodings import Activity, NotificationChannel, NotificationSignal, SafetyMode
+from cobot_safety.qos import STATUS_QOS
 from cobot_safety.sim.wire import PAYLOAD_QOS, from_time_msg
 
 BEAMS = 551
@@ -68,7 +69,9 @@ class CellDrivers(Node):
         self.create_subscription(RiskState, "safety/risk_state", self._risk, PAYLOAD_QOS)
         self.create_subscription(SafetyModeRequest, "safety/mode_request", self._mode_request, PAYLOAD_QOS)
         self.create_subscription(ActivityStatus, "robot/status", self._robot, PAYLOAD_QOS)
-        self.create_subscription(SafetyModeRequest, "safety/mode_status", self._robot_mode, PAYLOAD_QOS)
+        # latched, published only on change: a volatile reader that matched after the robot's last change
+        # would never learn the mode in force
+        self.create_subscription(SafetyModeRequest, "safety/mode_status", self._robot_mode, STATUS_QOS)
         self.create_subscription(DistanceMeasurement, "cell/distance", self._distance, PAYLOAD_QOS)
         self.scans: list[float] = []  # stamps of every scan sent
         self.intrusion_stamp: float | None = None
