@@ -32,10 +32,10 @@ from cobot_safety.sim.core import LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.ur_adapter.regions import RegionTracker, load_robot_regions
+from cobot_safety.ur_adapter.status import UrSafety
 from cobot_safety.ur_adapter.wiring import load_ur_config
 
 MOTIONS = (Activity.EXCH_WRKP, Activity.WELDING)  # the robot's activities that move it (any other cuts a motion)
-UR_SAFEGUARD_STOP = 5  # ur_dashboard_msgs/SafetyMode: the motion was cut short
 LIVE_RATE_HZ = 50.0
 
 
@@ -76,7 +76,7 @@ class UrLocationNode(NodeCore):
             return tracker.pose((p.x, p.y, p.z))
         if topic == self.t_joints:
             return tracker.joints(list(msg.name), list(msg.position))
-        if topic == self.t_safety and int(msg.mode) == UR_SAFEGUARD_STOP:
+        if topic == self.t_safety and int(msg.mode) == UrSafety.SAFEGUARD_STOP:
             return tracker.ended()
         if topic == self.t_activity and Activity(msg.activity) not in MOTIONS:
             return tracker.ended()

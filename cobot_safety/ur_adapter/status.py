@@ -9,15 +9,32 @@ code multiplies by 100): 30.0 is 0.3, and 0 while the program is paused.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import IntEnum
 
 from cobot_safety.encodings import SafetyMode
 from cobot_safety.ur_adapter.wiring import Pin
 
-UR_NORMAL, UR_REDUCED = 1, 2  # ur_dashboard_msgs/SafetyMode; every other mode stops the robot
-UR_SAFETY_MODES = {1: "NORMAL", 2: "REDUCED", 3: "PROTECTIVE_STOP", 4: "RECOVERY", 5: "SAFEGUARD_STOP",
-                   6: "SYSTEM_EMERGENCY_STOP", 7: "ROBOT_EMERGENCY_STOP", 8: "VIOLATION", 9: "FAULT",
-                   10: "VALIDATE_JOINT_ID", 11: "UNDEFINED_SAFETY_MODE", 12: "AUTOMATIC_MODE_SAFEGUARD_STOP",
-                   13: "SYSTEM_THREE_POSITION_ENABLING_STOP"}
+
+class UrSafety(IntEnum):
+    """ur_dashboard_msgs/SafetyMode's values: the one home of the driver's safety-mode codes (the
+    adapter reads them, the twin's UR face reports them; test_type_hashes pins them to the
+    message's constants).  Every mode but NORMAL and REDUCED stops the robot."""
+
+    NORMAL = 1
+    REDUCED = 2
+    PROTECTIVE_STOP = 3
+    RECOVERY = 4
+    SAFEGUARD_STOP = 5
+    SYSTEM_EMERGENCY_STOP = 6
+    ROBOT_EMERGENCY_STOP = 7
+    VIOLATION = 8
+    FAULT = 9
+    VALIDATE_JOINT_ID = 10
+    UNDEFINED_SAFETY_MODE = 11
+    AUTOMATIC_MODE_SAFEGUARD_STOP = 12
+    SYSTEM_THREE_POSITION_ENABLING_STOP = 13
+
+
 SCALING_STEP = 0.1  # a change of the speed scaling by this much is reported (a resume ramps it)
 
 
@@ -45,15 +62,15 @@ class StatusReader:
         """The mode in force (None until the robot's safety mode is known)."""
         if self.ur_mode is None:
             return None
-        name = UR_SAFETY_MODES.get(self.ur_mode, str(self.ur_mode))
+        name = UrSafety(self.ur_mode).name if self.ur_mode in UrSafety._value2member_map_ else str(self.ur_mode)
         scaling = "unknown" if self.scaling is None else f"{self.scaling:.2f}"
         program = {None: "unknown", True: "running", False: "not running"}[self.running]
         reason = f"ur {name}, speed scaling {scaling}, program {program}"
         if tripped is not None:
             return ModeStatus(SafetyMode.STOPPED, f"{reason}; adapter tripped the safeguard stop: {tripped}")
-        if self.ur_mode not in (UR_NORMAL, UR_REDUCED):
+        if self.ur_mode not in (UrSafety.NORMAL, UrSafety.REDUCED):
             return ModeStatus(SafetyMode.STOPPED, reason)
-        if self.ur_mode == UR_REDUCED:
+        if self.ur_mode == UrSafety.REDUCED:
             return ModeStatus(SafetyMode.PFLIM, reason)
         moving = bool(self.running) and (self.scaling is None or self.scaling > 0)
         if not moving:

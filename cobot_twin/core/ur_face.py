@@ -26,19 +26,12 @@ from dataclasses import dataclass, replace
 from enum import IntEnum
 
 from cobot_safety.encodings import SafetyMode
+from cobot_safety.ur_adapter.status import UrSafety
 from cobot_safety.ur_adapter.wiring import SLIDER_MAX, SLIDER_MIN, UrWiring
 
 DIGITAL_PINS = 18  # digital_in_states and digital_out_states: pins 0-17
 FUN_SET_DIGITAL_OUT, FUN_SET_FLAG, FUN_SET_ANALOG_OUT, FUN_SET_TOOL_VOLTAGE = 1, 2, 3, 4
 ANALOG_OUT_PINS = range(3)  # the driver accepts 0..2 (sic)
-
-
-class UrSafety(IntEnum):
-    """ur_dashboard_msgs/SafetyMode values the face reports."""
-
-    NORMAL = 1
-    REDUCED = 2
-    SAFEGUARD_STOP = 5
 
 
 class UrRobotMode(IntEnum):

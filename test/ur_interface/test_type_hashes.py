@@ -97,3 +97,10 @@ def test_a_changed_constant_keeps_the_hash(tmp_path: Path) -> None:
     sources["msg/SafetyMode.msg"] = sources["msg/SafetyMode.msg"].replace("REDUCED=2", "REDUCED=20")
     computed = hashes_of(tmp_path, "ur_dashboard_msgs", sources)
     assert computed["ur_dashboard_msgs/msg/SafetyMode"] == UPSTREAM_HASHES["ur_dashboard_msgs/msg/SafetyMode"]
+
+
+def test_the_projects_safety_mode_codes_are_the_messages() -> None:
+    """UrSafety, which the adapter reads and the twin's UR face reports, is SafetyMode's constants, all of them."""
+    from cobot_safety.ur_adapter.status import UrSafety
+
+    assert {m.name: m.value for m in UrSafety} == CONSTANTS["ur_dashboard_msgs/msg/SafetyMode"]
