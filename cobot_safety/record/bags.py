@@ -63,5 +63,6 @@ def custom_data(bag: Path) -> dict[str, str]:
     """The custom data of a bag's metadata.yaml (rosbags' Reader does not expose it)."""
     import yaml
 
-    info = yaml.safe_load((Path(bag) / "metadata.yaml").read_text()).get("rosbag2_bagfile_information", {})
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's, where PyYAML has it: a campaign reads every bag's
+    info = yaml.load((Path(bag) / "metadata.yaml").read_text(), Loader=loader).get("rosbag2_bagfile_information", {})  # noqa: S506
     return {str(k): str(v) for k, v in (info.get("custom_data") or {}).items()}
