@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Cover, Coverage, names
-from cobot_safety.campaign.store import folder_of
-from cobot_safety.campaign.timeline import png
+from cobot_safety.campaign.store import TIMELINE, folder_of
+from cobot_safety.campaign.timeline import png, timeline_label
 from cobot_safety.files import write_atomic
 from cobot_safety.model.cell import Cell
 
@@ -104,6 +104,15 @@ def _failures(results: Sequence[dict[str, Any]]) -> str:
             "<th>who was where, what the machines did</th><th>run it again</th></tr>" + "".join(rows) + "</table>")
 
 
+def _timeline_png(r: dict[str, Any], cell: Cell, folder: Path) -> bytes:
+    """The test's timeline as its worker drew it; drawn here when the worker's file is not to be had
+    (a worker on another machine without a shared folder)."""
+    try:
+        return (folder / TIMELINE).read_bytes()
+    except OSError:
+        return png(r["timeline"], cell, timeline_label(r["test"]))
+
+
 def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
     waits = ", ".join(f"{k} {v:g} s" for k, v in r["waits"].items())
     s = r.get("summary") or {}
@@ -114,10 +123,10 @@ def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
             f"<code>{escape(r['command'])}</code>")
     body = ""
     if r.get("timeline"):
-        label = f"test {r['test']}"
-        body += f"<br><img alt='timeline of {label}' src='data:image/png;base64,{png(r['timeline'], cell, label)}'>"
+        data = base64.b64encode(_timeline_png(r, cell, folder)).decode("ascii")
+        body += f"<br><img alt='timeline of {timeline_label(r['test'])}' src='data:image/png;base64,{data}'>"
     for name in r.get("snapshots", []):
-        data = base64.b64encode((folder / name).read_bytes()).decode("ascii")
+        data = base64.b64encode((folder / "snapshots" / name).read_bytes()).decode("ascii")
         body += f"<img class='snap' alt='{escape(name)}' title='{escape(name)}' src='data:image/png;base64,{data}'>"
     return head + body + "</div>"
 
@@ -127,7 +136,7 @@ def write_report(path: Path, title: str, parameters: dict[str, str], results: Se
     results = sorted(results, key=lambda r: (r["status"] == "passed", r["test"]))
     passed = sum(r["status"] == "passed" for r in results)
     params = "".join(f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in parameters.items())
-    tests = "".join(_test(r, cell, folder_of(path.parent, r["test"]) / "snapshots") for r in results)
+    tests = "".join(_test(r, cell, folder_of(path.parent, r["test"])) for r in results)
     html = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title)}</title><style>{STYLE}</style>"
             f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
             f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"

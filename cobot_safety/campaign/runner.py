@@ -26,7 +26,8 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Combo, shown
-from cobot_safety.campaign.store import Plan, folder_of
+from cobot_safety.campaign.store import TIMELINE, Plan, folder_of
+from cobot_safety.campaign.timeline import png, timeline_label
 from cobot_safety.campaign.vectors import TestVector
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
@@ -121,6 +122,7 @@ def run_one(job: TestJob, cell: Cell) -> dict[str, Any]:
         trace = trace_of(folder / "bag")
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in job.combos}
         result["timeline"] = timeline(trace, cell)
+        (folder / TIMELINE).write_bytes(png(result["timeline"], cell, timeline_label(job.vector.index)))
         bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
         where = welder_distances(folder / "bag") if bad else {}
         result["failures"] = [failure(p, trace, cell, where) for p in bad]

@@ -3,6 +3,7 @@
     DIR/campaign.json            the parameters and every test vector
     DIR/tests/007/bag/           the test's rosbag2
     DIR/tests/007/log.txt        run_graph's stderr
+    DIR/tests/007/timeline.png   what the report shows of it, drawn by the worker
     DIR/tests/007/result.json    written last, atomically: the test is done
 
 A campaign run again with the same DIR and parameters skips the tests that
@@ -26,6 +27,7 @@ from cobot_safety.files import write_atomic
 
 FORMAT = "cobot-campaign-run"
 RESULT = "result.json"
+TIMELINE = "timeline.png"
 # parameters a restart must share with the campaign it continues
 SAME = ("use_case", "campaign_sha256", "seed", "controller", "controller_sha256", "properties_sha256", "engine",
         "snapshots")

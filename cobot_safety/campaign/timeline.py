@@ -1,12 +1,13 @@
 """A test's timeline as a small PNG: factor phases, the safety mode, and where each person was.
 
-matplotlib draws it headless (Agg) into memory; the report embeds it, so the
-report stays one file.
+matplotlib draws it headless (Agg), in the worker right after the test (so a
+campaign's report does not draw a thousand of them one after the other: it
+reads them); the report embeds it, so the report stays one file.  The layout is
+fixed: matplotlib's tight_layout took half of the drawing's time.
 """
 
 from __future__ import annotations
 
-import base64
 import io
 from collections.abc import Sequence
 from typing import Any
@@ -21,8 +22,13 @@ def _steps(points: Sequence[Sequence[float]], end: float) -> tuple[list[float], 
     return xs, ys
 
 
-def png(timeline: dict[str, Any], cell: Cell, title: str) -> str:
-    """The timeline plot as a base64 PNG."""
+def timeline_label(test: int) -> str:
+    """The plot's title, where the worker draws it and where the report draws one it cannot read."""
+    return f"test {test}"
+
+
+def png(timeline: dict[str, Any], cell: Cell, title: str) -> bytes:
+    """The timeline plot as PNG bytes."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -59,8 +65,8 @@ def png(timeline: dict[str, Any], cell: Cell, title: str) -> str:
     for ax in axes:
         ax.tick_params(labelsize=6)
         ax.set_xlim(0, end)
-    fig.tight_layout(pad=0.3)
+    fig.subplots_adjust(left=0.11, right=0.99, top=0.93, bottom=0.11, hspace=0.12)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png")
     plt.close(fig)
-    return base64.b64encode(buffer.getvalue()).decode("ascii")
+    return buffer.getvalue()

@@ -55,8 +55,13 @@ def main() -> None:
     parser.add_argument("--engine", default="compose", help="compose, processes or direct")
     parser.add_argument("--workers", type=int, default=2, help="local pool jobs and Dask workers")
     parser.add_argument("--cluster-only", action="store_true", help="only the Dask cluster (the 1,000-test run)")
+    parser.add_argument("--keep", type=Path, default=None,
+                        help="write the campaigns under this new folder and keep them (default: a temporary one)")
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory(prefix="bench-cluster-") as tmp:
+    if args.keep is not None and args.keep.exists():
+        raise SystemExit(f"--keep: expected a folder that does not exist yet, found {args.keep}")
+    with tempfile.TemporaryDirectory(prefix="bench-cluster-") as scratch:
+        tmp = str(args.keep) if args.keep is not None else scratch
         base = [sys.executable, "-m", "cobot_safety.campaign", "--use-case", args.use_case, "--tests", str(args.tests),
                 "--seed", str(args.seed), *engine_options(args.engine), "--json"]
         print(f"{args.tests} tests of {args.use_case}, seed {args.seed}, engine {args.engine}, "
@@ -71,6 +76,8 @@ def main() -> None:
         full = s["coverage"]["situations"][0] == s["coverage"]["situations"][1] and \
             s["coverage"]["phases"][0] == s["coverage"]["phases"][1]
         print(f"cluster: all passed {s['passed'] == s['tests']}, full coverage {full}")
+        for f in s["failed"]:  # each failed test's properties, or the run's error
+            print(f"  failed: test {f['test']}: {f['property']} {f['verdict']} at {f['time']}: {f['situation']}")
         if pool is not None:
             same = {k: pool["summary"][k] for k in SAME} == {k: s[k] for k in SAME}
             print(f"the same verdicts, failures and coverage: {same}; "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 import signal
@@ -42,6 +43,16 @@ def test_a_campaign_of_u_passes_and_writes_a_self_contained_report(tmp_path, env
     assert [r["test"] for r in results] == [1, 2] and results[0]["seed"] != results[1]["seed"]
     assert all((tmp_path / "c" / "tests" / f"{r['test']:03d}" / "bag" / "metadata.yaml").exists() for r in results)
     assert all(abs(sum(r["waits"].values()) - 19.0) < 1e-6 for r in results)
+    # the timelines were drawn by the workers, and the report embeds those very files
+    pictures = [tmp_path / "c" / "tests" / f"{r['test']:03d}" / "timeline.png" for r in results]
+    assert all(p.read_bytes().startswith(b"\x89PNG") for p in pictures)
+    assert all(base64.b64encode(p.read_bytes()).decode("ascii") in html for p in pictures)
+    # a test whose picture is not to be had (a worker elsewhere, no shared folder) is drawn by the report
+    pictures[1].unlink()
+    again, s = campaign("--use-case", "U", "--tests", 2, "--seed", 11, "--out", tmp_path / "c", "--engine", "direct",
+                        env=env)
+    assert again.returncode == 0 and "2 of 2 tests done already" in again.stderr, again.stderr[-3000:]
+    assert Path(s["report"]).read_text().count("alt='timeline of test") == 2
 
 
 def test_a_killed_campaign_finishes_on_the_same_command_without_redoing_tests(tmp_path, env) -> None:
