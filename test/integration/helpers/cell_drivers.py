@@ -78,7 +78,10 @@ class CellDrivers(Node):
         self.intrusion_sent_at: float | None = None
         self.decision: dict | None = None
         self.classified: list[tuple[float, int]] = []  # (scan stamp, classification) of every measurement
-        self.working = False  # the robot reported exchanging workpieces
+        # the robot's activity: it publishes its status only on change, and not latched, so its first one
+        # (exchanging workpieces, the model's initial activity) is lost when this node matched late; until a
+        # status says otherwise it is the initial one, as the safety controller assumes too
+        self.working = True
         self.robot_mode: int | None = None  # the safety mode the robot reports
         self.enforced: int | None = None  # the safety mode the controller's risk state says it enforces
         self.ready_at: int | None = None  # risk states heard when the cell was ready for the intrusion
@@ -153,7 +156,7 @@ class CellDrivers(Node):
             self.process_pub.publish(RobotModeRequest(requested_activity=int(Activity.EXCH_WRKP),
                                                       requester="process_controller", reason="cell_drivers"))
             self.requested = True
-        if self.ready_at is None and self.working and normal and self.robot_mode == int(SafetyMode.NORMAL):
+        if self.ready_at is None and learned and self.working and normal and self.robot_mode == int(SafetyMode.NORMAL):
             self.ready_at = self.risk_states
         ready = self.ready_at is not None and self.risk_states >= self.ready_at + HEARTBEATS_WHEN_READY
         if not ready:
