@@ -35,6 +35,14 @@ class UrSafety(IntEnum):
     SYSTEM_THREE_POSITION_ENABLING_STOP = 13
 
 
+def _ur_name(mode: int) -> str:
+    """A safety mode's name as the driver's message spells it; the number for one it does not define."""
+    try:
+        return UrSafety(mode).name
+    except ValueError:
+        return str(mode)
+
+
 SCALING_STEP = 0.1  # a change of the speed scaling by this much is reported (a resume ramps it)
 
 
@@ -62,7 +70,7 @@ class StatusReader:
         """The mode in force (None until the robot's safety mode is known)."""
         if self.ur_mode is None:
             return None
-        name = UrSafety(self.ur_mode).name if self.ur_mode in UrSafety._value2member_map_ else str(self.ur_mode)
+        name = _ur_name(self.ur_mode)
         scaling = "unknown" if self.scaling is None else f"{self.scaling:.2f}"
         program = {None: "unknown", True: "running", False: "not running"}[self.running]
         reason = f"ur {name}, speed scaling {scaling}, program {program}"
