@@ -55,7 +55,7 @@ setup(
         "console_scripts": [
             "cobot-launch = cobot_safety.launch.cli:main",
             "cobot-run-graph = cobot_safety.run_graph:main",
-            "cobot-deploy = cobot_safety.deploy:main",
+            "cobot-deploy = cobot_safety.deploy.cli:main",
             "cobot-synthesis = cobot_safety.synthesis.__main__:main",
             "cobot-clock = cobot_safety.sim.clock_node:main",
             "cobot-robot-twin = cobot_twin.nodes.robot_node:main",

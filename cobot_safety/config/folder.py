@@ -98,7 +98,13 @@ class ConfigFolder:
 
     @property
     def runtime_properties(self) -> Path:
+        """The twin's properties: they read its ground truth and its process controller."""
         return self.root / "properties" / "runtime.yaml"
+
+    @property
+    def cell_properties(self) -> Path:
+        """A real cell's properties: only what the deployed nodes and the cell's drivers publish."""
+        return self.root / "properties" / "real-cell.yaml"
 
     @property
     def scenarios(self) -> Path:

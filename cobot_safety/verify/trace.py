@@ -129,6 +129,9 @@ class TraceFeed:
         self.source.update({ACCIDENTS: self.accidents_topic, CYCLE: self.process_topic, REGION: self.region_topic})
         self.sensors = {f.detector.sensor for f in cell.factors}
         self.phase_var = {f.name: f.phase for f in cell.factors}
+        # a bag without the controller's risk state at all (no connection) has no phases: refused, not read
+        # as "inactive all along", which would pass every mishap property
+        self.source.update({phase: self.risk for phase in self.phase_var.values()})
         self.rec = _Recorder({**{v: initial[v] for v in bindings},
                               **{requested(v): initial[v] for v in cell.risk.interface.controlled},
                               **{p: int(FactorPhase.INACT) for p in self.phase_var.values()}, ACCIDENTS: 0, CYCLE: 0},

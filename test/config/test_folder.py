@@ -21,7 +21,7 @@ CONFIG = Path(__file__).resolve().parents[2] / "config"
 def test_every_file_the_folder_names_is_in_the_checkout() -> None:
     folder = TwinFolder(CONFIG)
     files = [folder.risk_model, folder.increment_model(1), folder.interface_file, folder.nodes_file,
-             folder.default_controller, folder.runtime_properties, folder.dds_profile, folder.geometry_file,
+             folder.default_controller, folder.runtime_properties, folder.cell_properties, folder.dds_profile, folder.geometry_file,
              folder.timing_file, folder.safety_modes_file, folder.skills_file]
     assert [f for f in files if not f.is_file()] == []
     assert folder.scenarios.is_dir() and folder.campaigns.is_dir()

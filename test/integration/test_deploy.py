@@ -38,7 +38,7 @@ def default_table() -> Path:
 
 def test_deploy_imports_no_twin_and_no_pybullet() -> None:
     """A fresh interpreter that imports deploy (and with it every node it starts) holds neither."""
-    code = ("import json, sys, cobot_safety.deploy as d\n"
+    code = ("import json, sys, cobot_safety.deploy.cli, cobot_safety.deploy.plan as d\n"
             "print(json.dumps({'nodes': [m.__name__ for m in d.DEPLOYED],\n"
             "                  'forbidden': sorted(m for m in sys.modules if m.split('.')[0] in ('cobot_twin', 'pybullet'))}))")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
@@ -57,7 +57,8 @@ def _table_of_another_model(tmp_path: Path) -> tuple[Path, str, str]:
     return table, recorded, actual
 
 
-@pytest.mark.parametrize("case", ["missing table", "another model", "bad remap", "bag exists", "missing interface"])
+@pytest.mark.parametrize("case", ["missing table", "another model", "bad remap", "bag exists", "missing interface",
+                                  "missing properties", "bad properties"])
 def test_bad_input_is_refused_with_nothing_written(case: str, tmp_path: Path) -> None:
     bag = tmp_path / "bag"
     table, expected = default_table(), []
@@ -73,8 +74,16 @@ def test_bad_input_is_refused_with_nothing_written(case: str, tmp_path: Path) ->
         bag.mkdir()
         (bag / "keep.txt").write_text("mine")
         expected = ["--bag", str(bag)]
-    else:
+    elif case == "missing interface":
         extra, expected = ["--interface", str(tmp_path / "cell.yaml")], ["--interface", "cell.yaml"]
+    elif case == "missing properties":
+        extra, expected = ["--verify", "--props", str(tmp_path / "props.yaml")], ["--props", "props.yaml"]
+    else:  # a formula over a signal no bag gives, on the file's line 7
+        props = tmp_path / "props.yaml"
+        props.write_text("format: cobot-runtime-properties\nversion: 1\nproperties:\n  - name: odd\n"
+                         "    description: a signal nobody defines\n"
+                         "    formula: \"G(nobody_here)\"\n")
+        extra, expected = ["--monitor", "--props", str(props)], ["props.yaml", "nobody_here"]
     done = subprocess.run([*DEPLOY, "--controller", str(table), "--bag", str(bag), *extra], capture_output=True,
                           text=True, timeout=60, env={**os.environ, "PYTHONUNBUFFERED": "1"})
     assert done.returncode == 2, done.stderr[-3000:]
@@ -100,7 +109,7 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     robot = subprocess.Popen([sys.executable, "-m", "cobot_twin.nodes.robot_node", "--live"], env=ros_child_env,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--bag", str(bag), "--interface", str(interface),
-                               "--remap", "cell/light_barrier:=plc/curtain"], env=ros_child_env,
+                               "--remap", "cell/light_barrier:=plc/curtain", "--verify", "--monitor"], env=ros_child_env,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         drivers = subprocess.run([sys.executable, "-m", "cell_drivers", "--summary", str(drivers_file),
@@ -116,7 +125,7 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     sent = json.loads(drivers_file.read_text())
     assert drivers.returncode == 0 and sent["done"], (drivers.stderr[-2000:], err[-4000:], sent["decision"])
     assert deploy.returncode == 0, err[-4000:]
-    assert f"ROS_DOMAIN_ID={ros_domain}" in err and "safety_controller, range_classifier, snooper" in err, err[-2000:]
+    assert f"ROS_DOMAIN_ID={ros_domain}" in err and "safety_controller, range_classifier, monitor, snooper" in err, err[-2000:]
     assert "incompatible" not in err.lower(), err[-4000:]
 
     # the decision came from the first scan with a person in it: the drivers held the next scan until it arrived
@@ -148,6 +157,23 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     hs = [(stamp(m), dict(zip(m.factor_names, m.phases, strict=True))["HS"]) for m in risk]
     assert all(phase == 0 for t, phase in hs if t < intrusion) and any(phase != 0 for t, phase in hs if t < following)
     assert bags.custom_data(bag)[bags.META_CONTROLLER_SHA256] == hashlib.sha256(table.read_bytes()).hexdigest()
+
+    # --verify: the cell's properties on the bag, with the cell's own topic names (the interface file and the
+    # remap); --monitor: the same properties online, with the same verdicts
+    verdicts = {line.split()[1].rstrip(":"): line.split()[0] for line in out.splitlines()
+                if line.split() and line.split()[0] in ("PASS", "FAIL", "INCONCLUSIVE")}
+    cell = _cell_properties()
+    assert "[deploy] verification: PASS" in out and sorted(verdicts) == cell and set(verdicts.values()) == {"PASS"}, out
+    assert f"[deploy] monitor: {len(cell)} of {len(cell)} properties passed" in out, out
+    monitored = [m for _t, _s, m in messages(bag, "/monitor/verdicts")]
+    assert {m.property for m in monitored} <= set(cell), [(m.property, m.status) for m in monitored]
+
+
+def _cell_properties() -> list[str]:
+    from cobot_safety.config.folder import ConfigFolder
+    from cobot_safety.verify.run import shipped_plan
+
+    return sorted(p.name for p in shipped_plan(str(ConfigFolder.installed().cell_properties)).properties.properties)
 
 
 def stamp(msg) -> float:

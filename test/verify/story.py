@@ -40,6 +40,7 @@ class Story:
     mode_complies: bool = True  # the robot takes up the requested safety mode
     lamp_complies: bool = True  # the workbench lamp shows what is asked
     light_barrier_until: float | None = None  # the light barrier stops reporting after this
+    stop_at: float | None = None  # the safety controller asks for the protective stop here
     cycle_at: float | None = 8.0
     end: float = 8.5
     skip_topics: set[str] = field(default_factory=set)  # interface keys left out of the bag
@@ -141,6 +142,9 @@ def events(story: Story, interface: Path | None = None) -> _Events:
             ev.request(story.resume_at, "notif_leaveWrkb", 0)
             ev.status(story.resume_at + 0.1, "safmod", "normal")
             ev.status(story.resume_at + 0.1, "notif_leaveWrkb", 0)
+    if story.stop_at is not None:
+        ev.request(story.stop_at, "safmod", "stopped")
+        ev.status(story.stop_at + 0.1, "safmod", "stopped")
     if story.accident_at is not None:
         ev.add(story.accident_at, Device.ACCIDENTS, kind=int(AccidentKind.RT), factor="HRW",
                bodies=["robot", "operator"], description="planted")
