@@ -1,8 +1,14 @@
-"""The campaign's report: one self-contained HTML file (styles inline, images embedded).
+"""The campaign's report: one HTML file, styles inline, opened offline.
 
 Failed tests come first, with the property, the time and where everybody was;
 then the coverage matrices with the combinations no test showed; then every
 test with its timeline and snapshots.
+
+A campaign of up to EMBED_ALL_UP_TO tests embeds every picture: the report is
+one self-contained file.  A larger one embeds the failed tests' pictures and
+links the passing tests' timelines, which stay in the campaign's folder
+(``tests/NNN/timeline.png``, loaded as the page is scrolled): embedded, 1,000
+timelines made a 20 MB page.
 """
 
 from __future__ import annotations
@@ -18,6 +24,8 @@ from cobot_safety.campaign.store import TIMELINE, folder_of
 from cobot_safety.campaign.timeline import png, timeline_label
 from cobot_safety.files import write_atomic
 from cobot_safety.model.cell import Cell
+
+EMBED_ALL_UP_TO = 100  # tests; beyond, only the failed tests' pictures are embedded
 
 STYLE = """
 body{font-family:sans-serif;margin:1.5em;max-width:1100px;color:#222}
@@ -105,15 +113,24 @@ def _failures(results: Sequence[dict[str, Any]]) -> str:
 
 
 def _timeline_png(r: dict[str, Any], cell: Cell, folder: Path) -> bytes:
-    """The test's timeline as its worker drew it; drawn here when the worker's file is not to be had
-    (a worker on another machine without a shared folder)."""
+    """The test's timeline as its worker drew it; drawn here, and kept in the test's folder, when the
+    worker's file is not to be had (a worker on another machine without a shared folder)."""
     try:
         return (folder / TIMELINE).read_bytes()
     except OSError:
-        return png(r["timeline"], cell, timeline_label(r["test"]))
+        data = png(r["timeline"], cell, timeline_label(r["test"]))
+        if folder.is_dir():
+            write_atomic(folder / TIMELINE, data)
+        return data
 
 
-def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
+def _embedded(data: bytes) -> str:
+    return "data:image/png;base64," + base64.b64encode(data).decode("ascii")
+
+
+def test_section(r: dict[str, Any], cell: Cell, folder: Path, report_dir: Path, embed: bool) -> str:
+    """One test's part of the report; its pictures embedded, or (``embed`` False) linked to their files,
+    relative to the report's folder."""
     waits = ", ".join(f"{k} {v:g} s" for k, v in r["waits"].items())
     s = r.get("summary") or {}
     cycle = f"cycle at {s['cycle_time']:.1f} s" if s.get("cycle_time") else "cycle not completed"
@@ -123,11 +140,16 @@ def _test(r: dict[str, Any], cell: Cell, folder: Path) -> str:
             f"<code>{escape(r['command'])}</code>")
     body = ""
     if r.get("timeline"):
-        data = base64.b64encode(_timeline_png(r, cell, folder)).decode("ascii")
-        body += f"<br><img alt='timeline of {timeline_label(r['test'])}' src='data:image/png;base64,{data}'>"
+        data = _timeline_png(r, cell, folder)
+        if embed or not (folder / TIMELINE).is_file():
+            src = _embedded(data)
+        else:
+            src = escape((folder / TIMELINE).relative_to(report_dir).as_posix())
+        body += f"<br><img loading='lazy' alt='timeline of {timeline_label(r['test'])}' src='{src}'>"
     for name in r.get("snapshots", []):
-        data = base64.b64encode((folder / "snapshots" / name).read_bytes()).decode("ascii")
-        body += f"<img class='snap' alt='{escape(name)}' title='{escape(name)}' src='data:image/png;base64,{data}'>"
+        picture = folder / "snapshots" / name
+        src = _embedded(picture.read_bytes()) if embed else escape(picture.relative_to(report_dir).as_posix())
+        body += f"<img class='snap' loading='lazy' alt='{escape(name)}' title='{escape(name)}' src='{src}'>"
     return head + body + "</div>"
 
 
@@ -136,7 +158,9 @@ def write_report(path: Path, title: str, parameters: dict[str, str], results: Se
     results = sorted(results, key=lambda r: (r["status"] == "passed", r["test"]))
     passed = sum(r["status"] == "passed" for r in results)
     params = "".join(f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in parameters.items())
-    tests = "".join(_test(r, cell, folder_of(path.parent, r["test"])) for r in results)
+    embed_all = len(results) <= EMBED_ALL_UP_TO
+    tests = "".join(test_section(r, cell, folder_of(path.parent, r["test"]), path.parent,
+                                 embed=embed_all or r["status"] != "passed") for r in results)
     html = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title)}</title><style>{STYLE}</style>"
             f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
             f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"

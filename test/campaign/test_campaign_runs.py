@@ -53,6 +53,14 @@ def test_a_campaign_of_u_passes_and_writes_a_self_contained_report(tmp_path, env
                         env=env)
     assert again.returncode == 0 and "2 of 2 tests done already" in again.stderr, again.stderr[-3000:]
     assert Path(s["report"]).read_text().count("alt='timeline of test") == 2
+    # a campaign of more than EMBED_ALL_UP_TO tests links a passing test's timeline instead, drawn when missing
+    from cobot_safety.campaign.report import test_section
+    from cobot_safety.config.folder import ConfigFolder
+
+    pictures[0].unlink()
+    linked = test_section(results[0], ConfigFolder.installed().cell, pictures[0].parent, tmp_path / "c", embed=False)
+    assert "src='tests/001/timeline.png'" in linked and "data:" not in linked, linked
+    assert pictures[0].read_bytes().startswith(b"\x89PNG")
 
 
 def test_a_killed_campaign_finishes_on_the_same_command_without_redoing_tests(tmp_path, env) -> None:
