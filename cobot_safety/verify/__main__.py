@@ -31,20 +31,22 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("bags", nargs="+", type=Path, metavar="BAG")
     p.add_argument("--props", default=None, help="the properties file (default: config/properties/runtime.yaml)")
     p.add_argument("--interface", default=None, help="the topic map the bag was recorded with (default: config/interface.yaml)")
+    p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO",
+                   help="a topic remap the bag was recorded with (as run_graph's and deploy's)")
     p.add_argument("--controller-name", default=SAFETY_CONTROLLER, help="the node name of the safety controller")
     p.add_argument("--json", action="store_true", help="one JSON object per bag")
     p.add_argument("--jobs", type=int, default=1, help="bags verified in parallel")
     return p
 
 
-def _one(job: tuple[str, str | None, str | None, str]) -> tuple[str, dict | None, str | None]:
+def _one(job: tuple[str, str | None, str | None, str, tuple[str, ...]]) -> tuple[str, dict | None, str | None]:
     """Verify one bag in a worker: (bag, result as JSON with its text, error)."""
     from cobot_safety.verify.run import lines, shipped_plan, verify
     from cobot_safety.verify.trace import BadBag
 
-    bag, props, interface, controller = job
+    bag, props, interface, controller, remaps = job
     try:
-        result = verify(Path(bag), shipped_plan(props, interface, controller))
+        result = verify(Path(bag), shipped_plan(props, interface, controller, remaps))
     except BadBag as exc:
         return bag, None, str(exc)
     return bag, {**result.to_json(), "_text": lines(result)}, None
@@ -58,11 +60,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     from cobot_safety.verify.run import shipped_plan
 
     try:
-        shipped_plan(args.props, args.interface, args.controller_name)  # a bad property file is one error, not one per bag
-    except (ModelError, ConfigNotFound) as exc:
+        # a bad property file or remap is one error, not one per bag
+        shipped_plan(args.props, args.interface, args.controller_name, tuple(args.remap))
+    except (ModelError, ConfigNotFound, ValueError) as exc:
         print(f"verify: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    jobs = [(str(b), args.props, args.interface, args.controller_name) for b in args.bags]
+    jobs = [(str(b), args.props, args.interface, args.controller_name, tuple(args.remap)) for b in args.bags]
     if args.jobs > 1 and len(jobs) > 1:
         with ProcessPoolExecutor(max_workers=min(args.jobs, len(jobs))) as pool:
             results = list(pool.map(_one, jobs))

@@ -46,10 +46,11 @@ def verify_plan(props: Path | None, topics: InterfaceMap, controller: str = SAFE
 
 @lru_cache(maxsize=8)
 def shipped_plan(props: str | None = None, interface: str | None = None,
-                 controller: str = SAFETY_CONTROLLER) -> VerifyPlan:
-    """As verify_plan, with the topic map read from an interface file (default config/interface.yaml)."""
+                 controller: str = SAFETY_CONTROLLER, remaps: tuple[str, ...] = ()) -> VerifyPlan:
+    """As verify_plan, with the topic map read from an interface file (default config/interface.yaml),
+    under the run's topic remaps ``FROM:=TO`` (ValueError on a bad one)."""
     topics = load_interface(Path(interface) if interface else ConfigFolder.installed().interface_file, _cell())
-    return verify_plan(Path(props) if props else None, topics, controller)
+    return verify_plan(Path(props) if props else None, topics.remapped(list(remaps)), controller)
 
 
 @dataclass

@@ -166,14 +166,27 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     assert "[deploy] verification: PASS" in out and sorted(verdicts) == cell and set(verdicts.values()) == {"PASS"}, out
     assert f"[deploy] monitor: {len(cell)} of {len(cell)} properties passed" in out, out
     monitored = [m for _t, _s, m in messages(bag, "/monitor/verdicts")]
-    assert {m.property for m in monitored} <= set(cell), [(m.property, m.status) for m in monitored]
+    assert {m.property for m in monitored} <= set(cell), [(m.property, m.state) for m in monitored]
+    # ...and offline, by the verifier, given the same topic map and remap
+    props = ["--props", str(_cell_properties_file()), "--interface", str(interface)]
+    later = subprocess.run([sys.executable, "-m", "cobot_safety.verify", str(bag), *props,
+                            "--remap", "cell/light_barrier:=plc/curtain"], capture_output=True, text=True, timeout=60)
+    assert later.returncode == 0 and ": PASS (11 properties" in later.stdout, later.stdout + later.stderr
+    unmapped = subprocess.run([sys.executable, "-m", "cobot_safety.verify", str(bag), *props], capture_output=True,
+                              text=True, timeout=60)
+    assert unmapped.returncode == 2 and "the bag has no topic /cell/light_barrier" in unmapped.stderr, unmapped.stderr
+
+
+def _cell_properties_file() -> Path:
+    from cobot_safety.config.folder import ConfigFolder
+
+    return ConfigFolder.installed().cell_properties
 
 
 def _cell_properties() -> list[str]:
-    from cobot_safety.config.folder import ConfigFolder
     from cobot_safety.verify.run import shipped_plan
 
-    return sorted(p.name for p in shipped_plan(str(ConfigFolder.installed().cell_properties)).properties.properties)
+    return sorted(p.name for p in shipped_plan(str(_cell_properties_file())).properties.properties)
 
 
 def stamp(msg) -> float:

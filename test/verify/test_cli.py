@@ -151,3 +151,15 @@ def test_a_bag_of_another_cell_is_read_with_its_interface_file(tmp_path, capsys)
     assert code == 2 and "lacks ract (the bag has no topic /robot/status)" in err
     code, out, _ = run(capsys, "--interface", interface, bag)
     assert code == 0 and ": PASS (" in out
+
+
+def test_a_bag_recorded_under_a_remap_is_read_with_the_same_remap(tmp_path, capsys) -> None:
+    from cobot_safety.config.folder import ConfigFolder
+
+    interface = tmp_path / "interface.yaml"
+    interface.write_text(ConfigFolder.installed().interface_file.read_text().replace("{topic: robot/status,", "{topic: ur/status,"))
+    bag = write(tmp_path / "bag", Story(), interface=interface)  # as a run with --remap robot/status:=ur/status records it
+    code, out, _ = run(capsys, "--remap", "robot/status:=ur/status", bag)
+    assert code == 0 and ": PASS (" in out
+    code, _, err = run(capsys, "--remap", "robot/status=ur/status", bag)
+    assert code == 2 and "--remap: expected FROM:=TO, found 'robot/status=ur/status'" in err
