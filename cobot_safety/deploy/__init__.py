@@ -25,7 +25,8 @@ cell's computer needs neither.  A cell's own process control drives the devices.
 With ``--verify`` the complete bag is checked at the end against the properties a
 real cell can observe (config/properties/real-cell.yaml, or ``--props FILE``), on the
 deployment's own topic names; with ``--monitor`` the online monitor checks the same
-properties while the cell runs (monitor/verdicts, /diagnostics).  The file is read
+properties while the cell runs (monitor/verdicts, /diagnostics), in a process of its
+own, so that it can neither stop nor delay the safety controller.  The file is read
 and checked before anything starts.
 
 Exit status: 0 stopped by a signal, the bag complete (and, with --verify, every

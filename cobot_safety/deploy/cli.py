@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.controller import node as controller_node
+from cobot_safety.deploy import monitor_child
 from cobot_safety.deploy.plan import (
     BAD_INPUT,
     EXIT_NOT_VERIFIED,
@@ -21,12 +22,12 @@ from cobot_safety.deploy.plan import (
     ROS_ARGS,
     Deployment,
     modules,
+    monitor_command,
     node_args,
     parser,
     plan,
 )
 from cobot_safety.interface.topics import Channel, Device
-from cobot_safety.monitor import node as monitor_node
 from cobot_safety.record import snooper as snooper_node
 from cobot_safety.record.stamps import stamp_skew
 from cobot_safety.sim.hosting import add_host_options, make_hosted
@@ -98,14 +99,6 @@ def report(summaries: dict[str, Any], signal_number: int | None, skew_limit_s: f
         lines += [f"[deploy]   stamp skew: {skew.describe(topic)}" for topic, skew in skewed.items()]
     controller = summaries.get(controller_node.NODE.default_name, {})
     lines += [f"[deploy]   {line}" for line in controller.get("log", [])[-10:]]
-    monitor = summaries.get(monitor_node.NODE.default_name)
-    if monitor is not None:
-        verdicts = monitor.get("verdicts", [])
-        lines.append(f"[deploy] monitor: {sum(v['verdict'] == 'PASS' for v in verdicts)} of {len(verdicts)} properties "
-                     f"passed, {monitor.get('messages', 0)} messages")
-        lines += [f"[deploy]   monitor {v['verdict']}: {v['name']}"
-                  + (f" (first violation at {v['first_violation']:.3f} s)" if v.get("first_violation") is not None else "")
-                  for v in verdicts if v["verdict"] != "PASS"]
     return lines
 
 
@@ -155,11 +148,17 @@ def run(deployment: Deployment, ros_args: list[str]) -> int:
             print(f"deploy: error: {exc}", file=sys.stderr)
             return ur_adapter_node.EXIT_DRIVER_MISSING
         announce(deployment, hosts)
+        child = monitor_child.MonitorChild.start(monitor_command(deployment, ros_args)) if deployment.monitor else None
+        if child is not None:
+            print(f"[deploy] monitor started in its own process (pid {child.process.pid})", file=sys.stderr, flush=True)
         try:
-            spin(hosts, signals)
+            spin(hosts, signals, pollers=[child.poll] if child is not None else [])
         finally:
+            monitored = child.stop() if child is not None else None
             summaries = stop(hosts)
-        print("\n".join(report(summaries, signals.signal, deployment.stamp_skew_limit)), flush=True)
+        lines = report(summaries, signals.signal, deployment.stamp_skew_limit)
+        lines += monitor_child.report(child, monitored) if child is not None else []
+        print("\n".join(lines), flush=True)
     finally:
         rclpy.try_shutdown()
     recorder = summaries.get(snooper_node.NODE.default_name, {})

@@ -27,7 +27,6 @@ from cobot_safety.controller.provenance import (
 )
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.model.source import ModelError
-from cobot_safety.monitor import node as monitor_node
 from cobot_safety.perception import node as classifier_node
 from cobot_safety.record import bags
 from cobot_safety.record import snooper as snooper_node
@@ -44,14 +43,15 @@ PROG = "python -m cobot_safety.deploy"
 ROS_ARGS = "--ros-args"
 
 # The deployed nodes, in the order they start: the recorder last, so that nothing fails after
-# its bag exists (the UR adapter, with --robot ur, before it: it may find no driver; the
-# monitor, with --monitor, just before it).
+# its bag exists (the UR adapter, with --robot ur, before it: it may find no driver).  The
+# monitor (--monitor) is not one of them: it runs in a process of its own (monitor_child.py).
 DEPLOYED = (controller_node, classifier_node, snooper_node)
 WITH_UR = (ur_adapter_node, ur_location_node)
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog=PROG, description="Deploy on a real cell: the safety controller, the range classifier and the recorder, live.")
+    p = argparse.ArgumentParser(prog=PROG, description="Deploy on a real cell: the safety controller, the range "
+                                                       "classifier and the recorder, live.")
     p.add_argument("--controller", type=Path, required=True, help="the policy table to enforce (a JSON file)")
     p.add_argument(ALLOW_FLAG, action="store_true",
                    help="run a policy table whose recorded model hashes differ from the loaded model's "
@@ -67,7 +67,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--verify", action="store_true",
                    help="at the end, check the bag against the properties a cell observes (exit 1 if one does not pass)")
     p.add_argument("--props", type=Path, default=None,
-                   help="the properties file for --verify and --monitor (default config/properties/real-cell.yaml)")
+                   help="the properties file for --verify and --monitor (default config/properties/real-cell.yaml; "
+                        "without --monitor it implies --verify)")
     p.add_argument("--monitor", action="store_true",
                    help="start the online monitor too: the same properties while the cell runs")
     return p
@@ -89,7 +90,8 @@ class Deployment:
     robot: str = "none"  # ur: the ur_adapter starts too
     checker: VerifyPlan | None = None  # --verify: the properties and the topic names the bag is checked with
     props: Path | None = None  # --verify or --monitor: the properties file
-    monitor: bool = False  # --monitor: the online monitor starts too
+    monitor: bool = False  # --monitor: the online monitor starts too, in its own process
+    interface: Path | None = None  # --interface: the cell's topic map (the monitor's process reads it too)
 
 
 def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
@@ -120,7 +122,12 @@ def plan(args: argparse.Namespace, command: list[str]) -> Deployment:
     return Deployment(args.controller, args.config, bag, args.storage, tuple(args.remap),
                       bool(mismatches), meta, {key: t.name for key, t in topics.topics.items()},
                       folder.nodes.recording.stamp_skew_limit, args.robot,
-                      checker if (args.verify or args.props) else None, props, bool(args.monitor))
+                      checker if _verifies(args) else None, props, bool(args.monitor), args.interface)
+
+
+def _verifies(args: argparse.Namespace) -> bool:
+    """--verify, or --props without --monitor (a properties file is for one of them)."""
+    return bool(args.verify or (args.props and not args.monitor))
 
 
 def _checker(props: Path, topics: Any, monitor: bool) -> VerifyPlan:
@@ -146,14 +153,21 @@ def node_args(deployment: Deployment) -> dict[str, list[str]]:
     snooper += [x for k, v in sorted(deployment.meta.items()) for x in ("--meta", f"{k}={v}")]
     return {controller_node.__name__: [*controller, LIVE_FLAG], classifier_node.__name__: [*config, LIVE_FLAG],
             ur_adapter_node.__name__: [*config, LIVE_FLAG], ur_location_node.__name__: [*config, LIVE_FLAG],
-            monitor_node.__name__: [*config, "--props", str(deployment.props), LIVE_FLAG],
             snooper_node.__name__: [*snooper, LIVE_FLAG]}
 
 
 def modules(deployment: Deployment) -> tuple[Any, ...]:
     """The node modules to start, in their order."""
     *first, recorder = DEPLOYED
-    return (*first, *(WITH_UR if deployment.robot == "ur" else ()), *((monitor_node,) if deployment.monitor else ()),
-            recorder)
+    return (*first, *(WITH_UR if deployment.robot == "ur" else ()), recorder)
+
+
+def monitor_command(deployment: Deployment, ros_args: list[str]) -> list[str]:
+    """The monitor process's options and ROS arguments: the deployment's properties, configuration,
+    topic map and remaps, live and unled."""
+    config = ["--config", str(deployment.config)] if deployment.config else []
+    interface = ["--interface", str(deployment.interface)] if deployment.interface else []
+    remaps = [ROS_ARGS, *[x for r in deployment.remaps for x in ("-r", r)]] if deployment.remaps else []
+    return [*config, *interface, "--props", str(deployment.props), LIVE_FLAG, *ros_args, *remaps]
 
 

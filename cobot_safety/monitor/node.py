@@ -51,6 +51,8 @@ class MonitorNode(NodeCore):
         from cobot_safety.verify.run import verify_plan
 
         setup = ConfigFolder.shared(args.config)
+        if args.interface is not None:  # a cell's own topic names (deploy --monitor passes its --interface)
+            setup.use_interface(args.interface)
         self.monitor = Monitor(verify_plan(args.props, setup.topics, args.controller_name))
         self.names: dict[str, str] = {}  # the subscription's resolved name -> the interface file's
         self.several: set[str] = set()  # topics with several publishers: sorted by sender, as the recorder does
@@ -143,6 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = add_common(argparse.ArgumentParser(description=__doc__.splitlines()[0]))
     parser.add_argument("--props", type=Path, default=None, help="the properties file (default: config/properties/runtime.yaml)")
     parser.add_argument("--controller-name", default=SAFETY_CONTROLLER, help="the node name of the safety controller")
+    parser.add_argument("--interface", type=Path, default=None,
+                        help="the cell's topic map (default: the configuration's interface.yaml)")
     return parser
 
 

@@ -40,7 +40,9 @@ from cobot_safety.sim.wire import PAYLOAD_QOS, from_time_msg, sender_key
 
 IGNORED_PREFIXES = ("/twin/", "/rosout", "/parameter_events")
 STORAGES = ("mcap", "sqlite3")
-GRAPH_SCAN_S = 1.0
+# how often the graph is searched for topics that appeared since: as ros2 bag record's default
+# polling interval (100 ms), so that a driver that starts after the recorder loses little
+GRAPH_SCAN_S = 0.1
 
 
 class SnooperNode(NodeCore):

@@ -124,8 +124,9 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
                 process.wait(timeout=STOP_TIMEOUT_S)
     sent = json.loads(drivers_file.read_text())
     assert drivers.returncode == 0 and sent["done"], (drivers.stderr[-2000:], err[-4000:], sent["decision"])
-    assert deploy.returncode == 0, err[-4000:]
-    assert f"ROS_DOMAIN_ID={ros_domain}" in err and "safety_controller, range_classifier, monitor, snooper" in err, err[-2000:]
+    assert deploy.returncode == 0, out[-4000:] + err[-4000:]
+    assert f"ROS_DOMAIN_ID={ros_domain}" in err and "safety_controller, range_classifier, snooper" in err, err[-2000:]
+    assert "[deploy] monitor started in its own process" in err and "ended early" not in err, err[-2000:]
     assert "incompatible" not in err.lower(), err[-4000:]
 
     # the decision came from the first scan with a person in it: the drivers held the next scan until it arrived
@@ -213,6 +214,28 @@ def test_a_table_of_another_model_runs_when_allowed_stops_on_sigterm_and_the_bag
     assert "complete" in out and not bag.with_name("bag.partial").exists()
     mismatch = bags.custom_data(bag)[bags.META_MODEL_MISMATCH]
     assert recorded in mismatch and actual in mismatch and str(table) in mismatch
+
+
+def test_a_monitor_that_dies_leaves_the_deployed_nodes_running(tmp_path: Path, ros_child_env) -> None:
+    """--monitor runs in a process of its own: killed, it is reported, and the safety controller goes on."""
+    bag = tmp_path / "bag"
+    deploy = subprocess.Popen([*DEPLOY, "--controller", str(default_table()), "--bag", str(bag), "--monitor"],
+                              env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        started = _wait_for_line(deploy, "[deploy] monitor started in its own process (pid ")
+        assert started, "the monitor did not start"
+        pid = int(started.rsplit("(pid ", 1)[1].split(")")[0])
+        os.kill(pid, signal.SIGKILL)
+        ended = _wait_for_line(deploy, "[deploy] monitor: ended early")
+        assert "ended early (exit -9); the deployed nodes go on" in ended and deploy.poll() is None, ended
+        deploy.send_signal(signal.SIGTERM)
+        out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
+    finally:
+        if deploy.poll() is None:
+            deploy.kill()
+            deploy.wait()
+    assert deploy.returncode == 0, err[-3000:]
+    assert "complete" in out and "[deploy] monitor: no verdicts (it ended with exit -9 and wrote no summary)" in out, out
 
 
 def _wait_for_line(process: subprocess.Popen, text: str, timeout_s: float = START_TIMEOUT_S) -> str:

@@ -53,6 +53,7 @@ SCAN_RATE_HZ = 25.0
 HEARTBEATS_WHEN_READY = 3  # risk states after the cell was ready: the controller has seen it too
 RESET_EVERY = 5  # scans between presses of the reset button, until the protective stop is lifted
 AFTER_INTRUSION = 5  # intrusion scans sent after the first
+ROBOT_TOPICS = ("/robot/status", "/robot/region", "/safety/mode_status")  # the robot's, which the verification reads
 
 
 class CellDrivers(Node):
@@ -156,7 +157,8 @@ class CellDrivers(Node):
             self.process_pub.publish(RobotModeRequest(requested_activity=int(Activity.EXCH_WRKP),
                                                       requester="process_controller", reason="cell_drivers"))
             self.requested = True
-        if self.ready_at is None and learned and self.working and normal and self.robot_mode == int(SafetyMode.NORMAL):
+        if (self.ready_at is None and learned and self.working and normal and self.robot_mode == int(SafetyMode.NORMAL)
+                and self._recorded(ROBOT_TOPICS)):
             self.ready_at = self.risk_states
         ready = self.ready_at is not None and self.risk_states >= self.ready_at + HEARTBEATS_WHEN_READY
         if not ready:
@@ -171,6 +173,11 @@ class CellDrivers(Node):
             self.after += 1
         else:
             self.done = True
+
+    def _recorded(self, topics: tuple[str, ...]) -> bool:
+        """The recorder has subscribed to ``topics``: the robot (started on its own) may appear after the
+        recorder's first look at the graph."""
+        return all(any(info.node_name == "snooper" for info in self.get_subscriptions_info_by_topic(t)) for t in topics)
 
     def _scan(self, intruding: bool) -> float:
         scan = LaserScan()
