@@ -31,6 +31,10 @@ def from_time_msg(stamp: Any) -> float:
 def sender_key(msg: Any) -> tuple[int, int, str]:
     """Sort key for topics with several publishers: the step, then who sent it (within one
     sender the arrival order is kept, the sort being stable).  The sender is the field that
-    names it in the cell's messages: actor_id, requester, or the header's frame_id."""
-    who = getattr(msg, "actor_id", "") or getattr(msg, "requester", "") or msg.header.frame_id
+    names it in the cell's messages: actor_id, requester, body_id (a region: each person
+    reports their own), the bodies (an accident: the robot's or the welder's), or the
+    header's frame_id.  Two senders with one key would be kept in arrival order, which
+    between processes is DDS's."""
+    who = (getattr(msg, "actor_id", "") or getattr(msg, "requester", "") or getattr(msg, "body_id", "")
+           or ",".join(getattr(msg, "bodies", ())) or msg.header.frame_id)
     return (msg.header.stamp.sec, msg.header.stamp.nanosec, who)
