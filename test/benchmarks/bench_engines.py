@@ -75,6 +75,8 @@ def _children_cpu() -> float:
 
 def differences(direct: dict, other: dict, direct_bag: Path, other_bag: Path) -> list[str]:
     out = [k for k in SIM_FIGURES if direct.get(k) != other.get(k)]
+    if not other_bag.is_dir():  # the run ended without its bag: say why rather than fail on reading it
+        return [*out, f"no bag (ok {other.get('ok')}, {other.get('reason')}; lost {other.get('lost')}; died {other.get('died')})"]
     if canonical_stream(direct_bag) != canonical_stream(other_bag):
         out.append("stream")
     return out
