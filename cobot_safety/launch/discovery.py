@@ -8,6 +8,7 @@ cause shows in the first line of the failure.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import Protocol
@@ -67,9 +68,14 @@ def wait_for_discovery(
     options: LaunchOptions,
     stop: Stop,
     start: float,
+    on_poll: Callable[[list[ChildProcess]], None] | None = None,
+    tolerated: set[str] | frozenset[str] = frozenset(),
 ) -> Discovered:
     """Poll the graph until every expected node is visible, a child fails, a signal
-    comes or the discovery timeout passes."""
+    comes or the discovery timeout passes.  ``on_poll`` is called at every look: the
+    nodes may have found each other and begun before this process's view of the graph
+    shows them all (run_graph's kill faults are due in sim time, whatever this view).
+    A ``tolerated`` child (one such a fault killed) is neither a failure nor expected."""
     expected = {
         c.spec.fully_qualified_ros_name: c.name
         for c in children
@@ -80,11 +86,13 @@ def wait_for_discovery(
     while True:
         if stop.first is not None:
             return Discovered(Discovery.SIGNAL, time.monotonic() - start)
-        failure = first_failure(children)
+        if on_poll is not None:
+            on_poll(children)
+        failure = first_failure(children, tolerated)
         if failure is not None:
             return Discovered(Discovery.FAILED, time.monotonic() - start, failure_reason(*failure), [failure[0].name])
         seen = probe.visible_nodes()
-        missing = sorted(set(expected) - seen)
+        missing = sorted(name for name in set(expected) - seen if expected[name] not in tolerated)
         if not missing:
             return Discovered(Discovery.OK, time.monotonic() - start)
         if time.monotonic() >= deadline:

@@ -129,7 +129,7 @@ def _supervise(
 ) -> LaunchResult:
     tolerated = tolerated if tolerated is not None else set()
     departed = departed if departed is not None else []
-    found = wait_for_discovery(children, probe, options, stop, started)
+    found = wait_for_discovery(children, probe, options, stop, started, on_poll, tolerated)
     seconds = found.seconds
     if found.state is Discovery.SIGNAL:
         return _signalled(stop, domain_id, None)
