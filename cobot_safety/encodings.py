@@ -117,6 +117,7 @@ class StepKind(IntEnum):
     STOP = 2
     START = 3  # live: begin, no steps follow
     HALT = 4  # live: stop publishing, acknowledge with the final counts
+    HOLD = 5  # separate processes: the clock waits before this step, at which a kill fault is due
 
 
 class AckKind(IntEnum):
@@ -126,6 +127,8 @@ class AckKind(IntEnum):
     MATCHED = 1
     DONE = 2
     STOPPED = 3
+    KILLED = 4  # from the runner, while the clock holds: this member's process was killed
+    RESUME = 5  # from the runner: the held step may begin
 
 
 DEFAULT_NEAR_THRESHOLD_M = 2.0

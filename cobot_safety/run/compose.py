@@ -34,7 +34,7 @@ from cobot_safety.launch.child_env import ros_isolation
 from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import RunPlan
-from cobot_safety.sim.clock_core import ClockState
+from cobot_safety.sim.clock_terms import ClockState
 from cobot_safety.sim.crash import crash_report, describe_crash
 from cobot_safety.sim.hosting import add_host_options, make_hosted
 from cobot_safety.sim.spin import SLICE_S, TEARDOWN_S, StopFlag, flush, write_summary

@@ -14,81 +14,22 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from enum import StrEnum
 
+from cobot_safety.sim.clock_terms import (
+    GONE,
+    Action,
+    ClockSettings,
+    ClockState,
+    Finished,
+    SendHalt,
+    SendHold,
+    SendMatch,
+    SendStart,
+    SendStep,
+    SendStop,
+)
+from cobot_safety.sim.kill_holds import KillHolds
 from cobot_safety.sim.protocol import Counts, Declaration, Phase, Plan
-
-
-class ClockState(StrEnum):
-    """Where the lockstep run is (str-valued, so that a log line shows the plain name)."""
-
-    COLLECT = "collect"  # waiting for every member's declaration
-    MATCH = "match"  # waiting until every member's endpoints are matched
-    RUN = "run"  # stepping, phase by phase (live: the members run on their own)
-    HALT = "halt"  # live: waiting for the final counts of every member but the recorders
-    STOP = "stop"  # waiting for the members' last acknowledgements
-    DONE = "done"  # finished; nothing more happens
-
-
-@dataclass(frozen=True)
-class ClockSettings:
-    members: tuple[str, ...]  # every member that must declare itself
-    step_s: float = 0.1
-    rate: float = 0.0  # simulated seconds per wall second; 0: as fast as possible
-    sim_limit_s: float = 120.0
-    linger_s: float = 0.0  # simulated time to run on after a stop was requested
-    declare_timeout_s: float = 30.0
-    match_timeout_s: float = 30.0
-    stop_timeout_s: float = 20.0
-    live: bool = False  # lead a live run: no steps; sim_limit_s and linger_s are wall seconds
-
-    def __post_init__(self) -> None:
-        if not self.step_s > 0:
-            raise ValueError(f"expected a step > 0 s, found {self.step_s}")
-        if not self.rate >= 0:
-            raise ValueError(f"expected a rate >= 0 (0: as fast as possible), found {self.rate}")
-        if not self.sim_limit_s > 0:
-            raise ValueError(f"expected a sim-time limit > 0 s, found {self.sim_limit_s}")
-        if not self.members:
-            raise ValueError("expected at least one member, found none")
-
-
-@dataclass(frozen=True)
-class SendMatch:
-    plan: Plan
-
-
-@dataclass(frozen=True)
-class SendStep:
-    step: int
-    phase: Phase
-    stamp_s: float
-    totals: dict[str, int]
-    first_phase: bool  # the clock publishes /clock with the first phase of a step
-
-
-@dataclass(frozen=True)
-class SendStop:
-    totals: dict[str, int]
-
-
-@dataclass(frozen=True)
-class SendStart:
-    """Live: every endpoint is matched; the members begin."""
-
-
-@dataclass(frozen=True)
-class SendHalt:
-    """Live: every member but the recorders stops publishing and reports its final counts."""
-
-
-@dataclass(frozen=True)
-class Finished:
-    ok: bool
-    reason: str
-
-
-Action = SendMatch | SendStep | SendStop | SendStart | SendHalt | Finished
 
 
 @dataclass
@@ -113,6 +54,10 @@ class ClockCore:
     log: list[str] = field(default_factory=list)
     # The clock's own inputs (the process status that ends the run) are complete for these totals.
     inputs_complete: Callable[[Mapping[str, int]], bool] = lambda totals: True
+    holds: KillHolds = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.holds = KillHolds(list(self.settings.hold_at))
 
     # ------------------------------------------------------------ inputs
     def declare(self, declaration: Declaration) -> None:
@@ -148,6 +93,18 @@ class ClockCore:
         self.dropped_at[member] = round(self.sim_time_s, 3)
         self.waiting_for.discard(member)
         self.log.append(f"step {self.step}: {member} left the run: {reason}")
+
+    def killed(self, member: str) -> None:
+        """The runner killed ``member`` while the clock holds; it leaves the run when the step begins."""
+        if self.holds.held_step is not None:
+            self.holds.killed.append(member)
+
+    def resume(self, step: int) -> None:
+        """The runner is done with the hold before ``step``."""
+        step_time = step * self.settings.step_s
+        for member in self.holds.resume(step, step_time):
+            self.drop(member, GONE)
+            self.dropped_at[member] = round(step_time, 3)
 
     # ------------------------------------------------------------ queries
     @property
@@ -208,6 +165,8 @@ class ClockCore:
                     return Finished(False, f"endpoints not matched within {self.settings.match_timeout_s:g} s: "
                                            + ", ".join(sorted(self.waiting_for)))
                 return None
+            if not self.settings.live and self.holds.due(0.0):
+                return self._hold(0, now)
             self._enter(ClockState.RUN, now)
             self.run_started_wall = now
             if self.settings.live:
@@ -239,6 +198,8 @@ class ClockCore:
                 if self.settings.rate > 0 and self.run_started_wall is not None else None
             if due is not None and now < due:
                 return None
+            if self.holds.due((self.step + 1) * self.settings.step_s):
+                return self._hold(self.step + 1, now)
             self.step += 1
             return self._start_phase(0)
         if self.state is ClockState.STOP:
@@ -249,6 +210,14 @@ class ClockCore:
             if late:
                 return Finished(True, f"{reason}; no final acknowledgement from {', '.join(late)}")
             return Finished(True, reason)
+        return None
+
+    def _hold(self, step: int, now: float) -> SendHold | Finished | None:
+        if self.holds.hold(step, now):
+            return SendHold(step, step * self.settings.step_s)
+        if self.holds.overdue(now):
+            return Finished(False, f"held before {step * self.settings.step_s:g} s sim for a kill fault, "
+                                   f"but the runner did not answer within {self.holds.timeout_s:g} s")
         return None
 
     def _start_phase(self, index: int) -> SendStep:

@@ -24,22 +24,25 @@ from rclpy.utilities import remove_ros_args
 from rosgraph_msgs.msg import Clock
 
 from cobot_safety.encodings import AckKind, StepKind
-from cobot_safety.sim.clock_core import (
-    ClockCore,
+from cobot_safety.sim.clock_core import ClockCore
+from cobot_safety.sim.clock_summary import clock_summary, with_clock
+from cobot_safety.sim.clock_terms import (
+    GONE,
     ClockSettings,
     ClockState,
     Finished,
     SendHalt,
+    SendHold,
     SendMatch,
     SendStart,
     SendStep,
     SendStop,
 )
-from cobot_safety.sim.clock_summary import clock_summary, with_clock
 from cobot_safety.sim.protocol import (
     ACK_TOPIC,
     CLOCK_TOPIC,
     CONTROL_TOPIC,
+    HOLD_TOPIC,
     Declaration,
     InputGate,
     Phase,
@@ -56,10 +59,12 @@ class ClockNode(Node):
     def __init__(self, args: argparse.Namespace, name: str = "clock") -> None:
         super().__init__(name)
         members = tuple(m for m in args.members.split(",") if m)
-        self.core = ClockCore(ClockSettings(members, args.step, args.rate, args.sim_limit, args.linger, live=args.live))
+        self.core = ClockCore(ClockSettings(members, args.step, args.rate, args.sim_limit, args.linger, live=args.live,
+                                                hold_at=tuple(args.hold_at)))
         self.core.inputs_complete = self._inputs_complete
         self._clock = self.create_publisher(Clock, CLOCK_TOPIC, PAYLOAD_QOS)
         self._control = self.create_publisher(SimStep, CONTROL_TOPIC, LATCHED_QOS)
+        self._hold = self.create_publisher(SimStep, HOLD_TOPIC, LATCHED_QOS) if args.hold_at else None
         self._steps = {p: self.create_publisher(SimStep, step_topic(p), STEP_QOS) for p in Phase}
         self.create_subscription(StepAck, ACK_TOPIC, self._on_ack, LATCHED_QOS)
         self._status_topic = None
@@ -91,6 +96,10 @@ class ClockNode(Node):
             self.core.done(ack.member, int(ack.step), int(ack.phase), counts)
         elif ack.kind == AckKind.STOPPED:
             self.core.stopped(ack.member, counts)
+        elif ack.kind == AckKind.KILLED:
+            self.core.killed(ack.member)
+        elif ack.kind == AckKind.RESUME:
+            self.core.resume(int(ack.step))
         self.poll()
 
     def _on_status(self, msg: ProcessStatus) -> None:
@@ -163,6 +172,12 @@ class ClockNode(Node):
             msg.counts = list(totals.values())
             self._control.publish(msg)
             self.get_logger().info(f"stopping at {self.core.sim_time_s:.2f} s sim: {self.core.stop_reason}")
+        elif isinstance(action, SendHold):
+            assert self._hold is not None
+            msg = SimStep(kind=int(StepKind.HOLD), step=action.step)
+            msg.header.stamp = to_time_msg(action.stamp_s)
+            self._hold.publish(msg)
+            self.get_logger().info(f"holding before {action.stamp_s:.2f} s sim: a kill fault is due")
         elif isinstance(action, Finished):
             self.finished = action
 
@@ -174,7 +189,7 @@ class ClockNode(Node):
         alive = {name for name, _ns in self.get_node_names_and_namespaces()}
         for member in sorted(self.core.waiting_for):
             if member not in alive:
-                self.core.drop(member, "its node is gone from the ROS graph")
+                self.core.drop(member, GONE)
             elif waited > SILENT_MEMBER_S:
                 self.core.drop(member, f"no acknowledgement for {waited:.0f} s")
         for line in self.core.log[self._logged:]:
@@ -190,7 +205,7 @@ class ClockNode(Node):
         self._last_graph_check = now
         alive = {name for name, _ns in self.get_node_names_and_namespaces()}
         for member in sorted(self.core.live_members() - alive):
-            self.core.drop(member, "its node is gone from the ROS graph")
+            self.core.drop(member, GONE)
         for line in self.core.log[self._logged:]:
             self.get_logger().warning(line)
         self._logged = len(self.core.log)
@@ -214,7 +229,17 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--process-status", default="process/status", help="topic of the process controller's status")
     parser.add_argument("--live", action="store_true",
                         help="lead a live run: no /clock, no steps; the limits are wall seconds")
+    parser.add_argument("--hold-at", type=_seconds, default=[], metavar="T[,T...]",
+                        help="separate processes: hold before the step at which a kill fault is due (sim s), "
+                             "until the runner says RESUME, so that the kill lands where it lands in one process")
     return parser
+
+
+def _seconds(text: str) -> list[float]:
+    try:
+        return [float(t) for t in text.split(",") if t]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected sim seconds separated by commas, found {text!r}") from None
 
 
 def main(argv: list[str] | None = None) -> int:

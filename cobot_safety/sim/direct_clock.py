@@ -35,22 +35,22 @@ from cobot_msgs.msg import ProcessStatus
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
-from cobot_safety.sim.clock_core import (
-    ClockCore,
+from cobot_safety.sim.clock_core import ClockCore
+from cobot_safety.sim.clock_summary import clock_summary, with_clock
+from cobot_safety.sim.clock_terms import (
+    GONE,
     ClockSettings,
     Finished,
     SendMatch,
     SendStep,
     SendStop,
 )
-from cobot_safety.sim.clock_summary import clock_summary, with_clock
 from cobot_safety.sim.direct import DirectHost
 from cobot_safety.sim.direct_bus import BusSubscription, MemoryBus, MemoryPublisher
 from cobot_safety.sim.host_base import CountingPublisher
 from cobot_safety.sim.protocol import CLOCK_TOPIC
 from cobot_safety.sim.wire import to_time_msg
 
-GONE = "its node is gone from the ROS graph"  # the clock node's words for a member that disappeared
 IDLE_S = 0.001  # nothing to do (a paced run waits for its wall time): look again this much later
 
 

@@ -37,7 +37,8 @@ class Phase(IntEnum):
 
 
 CONTROL_TOPIC = "/twin/control"  # clock -> members: MATCH and STOP
-ACK_TOPIC = "/twin/ack"  # members -> clock: DECLARE, MATCHED, DONE, STOPPED
+ACK_TOPIC = "/twin/ack"  # members -> clock: DECLARE, MATCHED, DONE, STOPPED; the runner -> clock: KILLED, RESUME
+HOLD_TOPIC = "/twin/hold"  # clock -> the runner of separate processes: HOLD (a kill fault is due)
 CLOCK_TOPIC = "/clock"
 EVERYTHING = "*"  # a subscription list of just this: every topic any member publishes
 

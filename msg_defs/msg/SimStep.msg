@@ -7,6 +7,7 @@ uint8 STEP=1   # run this phase of this step, then acknowledge DONE
 uint8 STOP=2   # the run is over: finish, then acknowledge STOPPED
 uint8 START=3  # live run: every endpoint is matched, begin (no steps follow)
 uint8 HALT=4   # live run: stop publishing and acknowledge STOPPED with the final counts
+uint8 HOLD=5   # separate processes: a kill fault is due at this step; wait for the runner's RESUME
 
 std_msgs/Header header
 

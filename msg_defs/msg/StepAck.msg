@@ -1,9 +1,11 @@
-# A member's answer to the lockstep clock (cobot_safety.sim).
+# A member's answer to the lockstep clock (cobot_safety.sim); KILLED and RESUME come from the runner.
 
 uint8 DECLARE=0  # here I am: my phase and my endpoints
 uint8 MATCHED=1  # my endpoints are matched
 uint8 DONE=2     # I ran this phase of this step
 uint8 STOPPED=3  # I have finished
+uint8 KILLED=4   # the runner, while the clock holds: this member's process was killed
+uint8 RESUME=5   # the runner: the held step may begin
 
 std_msgs/Header header
 

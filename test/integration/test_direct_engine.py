@@ -3,7 +3,8 @@
 The composed run is the DDS host in one process (real DDS, real executor);
 the direct run passes the same CDR in memory.  A handful of cases here (the
 suite stays short); test/benchmarks/bench_engines.py runs the whole matrix
-(U, MU, the baselines, the kill faults, seeds 1-10, and separate processes).
+(U, MU, the baselines, the kill faults, seeds 1-10, and separate processes); a kill in
+separate processes here too.
 """
 
 from __future__ import annotations
@@ -47,6 +48,20 @@ def test_the_direct_run_records_the_composed_stream(args, tmp_path, ros_child_en
     assert {k: direct[k] for k in SIM_FIGURES} == {k: composed[k] for k in SIM_FIGURES}
     if "--fault" in args:
         assert direct["killed"] == {"safety_controller": 6.0} and "safety_controller" in direct["dropped"]
+
+
+def test_a_kill_in_separate_processes_lands_at_the_step_it_lands_in_memory(tmp_path, ros_child_env, ros_domain) -> None:
+    """The clock holds before the fault's step until the runner has killed the process, so the
+    processes' stream equals the direct one, not only its first 8 s."""
+    args = ("--fault", "kill:laser_scanner@6", "--seed", "3", "--sim-limit", "10")
+    runs = {}
+    for engine, extra in (("direct", ()), ("processes", ("--domain-id", str(ros_domain)))):
+        done, s = run_graph("--engine", engine, "--bag", str(tmp_path / engine), *extra, *args, env=ros_child_env)
+        assert done.returncode == 0 and s is not None, (engine, done.stderr[-3000:])
+        runs[engine] = s
+    assert runs["processes"]["killed"] == {"laser_scanner": 6.0} and runs["processes"]["processes"] > 1
+    assert {k: runs["direct"][k] for k in SIM_FIGURES} == {k: runs["processes"][k] for k in SIM_FIGURES}
+    assert canonical_stream(tmp_path / "direct") == canonical_stream(tmp_path / "processes")
 
 
 @pytest.mark.parametrize(("args", "says"), [(("--live",), "--live"), (("--domain-id", "7"), "--domain-id"),

@@ -139,7 +139,8 @@ def test_a_fault_ends_with_the_robot_stopped_and_nobody_hurt(fault, tmp_path, ro
     assert done.returncode == 0, (s and {k: s.get(k) for k in ("ok", "reason", "lost", "killed")}, done.stderr[-3000:])
     assert s["accidents"] == [] and s["lost"] == {}
     node = fault.split(":")[1].split("@")[0]
-    at = s["killed"][node] if fault.startswith("kill") else 8.0  # a kill lands when the runner sees the time pass
+    at = 8.0
+    assert s["killed"] == ({node: at} if fault.startswith("kill") else {})  # the clock held for the kill
     modes = messages(bag, "/safety/mode_status")
     assert SafetyMode(modes[-1][2].mode) == SafetyMode.STOPPED and at < modes[-1][1] <= at + 1.0
     joints = messages(bag, "/joint_states")

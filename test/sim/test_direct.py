@@ -15,10 +15,11 @@ from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
+from cobot_safety.sim.clock_terms import GONE
 from cobot_safety.sim.core import NodeCore
 from cobot_safety.sim.direct import DirectHost, ParameterAlreadyDeclared
 from cobot_safety.sim.direct_bus import MemoryBus, RemapError
-from cobot_safety.sim.direct_clock import GONE, DirectClock
+from cobot_safety.sim.direct_clock import DirectClock
 from cobot_safety.sim.parameters import POSITIVE
 from cobot_safety.sim.protocol import Phase
 from cobot_safety.sim.wire import sender_key

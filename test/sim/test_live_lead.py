@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from cobot_safety.sim.clock_core import (
-    ClockCore,
+from cobot_safety.sim.clock_core import ClockCore
+from cobot_safety.sim.clock_terms import (
     ClockSettings,
     ClockState,
     Finished,

@@ -4,14 +4,18 @@ from __future__ import annotations
 
 import pytest
 
-from cobot_safety.sim.clock_core import (
-    ClockCore,
+from cobot_safety.sim.clock_core import ClockCore
+from cobot_safety.sim.clock_terms import (
+    GONE,
     ClockSettings,
+    ClockState,
     Finished,
+    SendHold,
     SendMatch,
     SendStep,
     SendStop,
 )
+from cobot_safety.sim.kill_holds import HOLD_TIMEOUT_S, KillHolds
 from cobot_safety.sim.protocol import Counts, Declaration, InputGate, Phase, Plan
 
 A = Declaration("a", Phase.HUMANS, {"/x": "std_msgs/msg/Bool"}, ())
@@ -110,3 +114,43 @@ def test_a_member_that_disappears_leaves_the_run_and_silence_before_the_start_fa
     late.declare(A)
     assert late.poll(0.0) == []
     assert late.poll(6.0) == [Finished(False, "members did not declare themselves within 5 s: b")]
+
+
+def run_step(c: ClockCore, step: int, now: float = 0.0) -> list:
+    c.done("a", step, Phase.HUMANS, {})
+    c.poll(now)
+    c.done("b", step, Phase.SENSORS, {})
+    return c.poll(now)
+
+
+def test_a_kill_fault_holds_the_clock_before_its_step_until_the_runner_resumes() -> None:
+    """Separate processes: the step at which the kill is due begins only after RESUME, without the killed member."""
+    c = clock(sim_limit_s=10, hold_at=(0.2,))
+    start(c)
+    assert isinstance(run_step(c, 0)[0], SendStep)  # 0.1 s: nothing due
+    assert run_step(c, 1) == [SendHold(2, pytest.approx(0.2))]
+    assert c.poll(1.0) == [] and c.step == 1  # held: a second HOLD is not sent either
+    c.killed("a")
+    c.resume(7)  # a stale or foreign RESUME changes nothing
+    assert c.poll(1.0) == []
+    c.resume(2)
+    steps = c.poll(1.0)  # a's phase has nobody to wait for now
+    assert [(s.step, s.phase) for s in steps] == [(2, Phase.HUMANS), (2, Phase.SENSORS)]
+    assert c.dropped == {"a": GONE} and c.dropped_at == {"a": 0.2}
+
+
+def test_a_kill_at_zero_holds_before_the_first_step_and_a_runner_that_never_answers_fails_the_run() -> None:
+    c = clock(hold_at=(0.0,))
+    assert start(c) == [SendHold(0, 0.0)] and c.state is ClockState.MATCH
+    c.resume(0)
+    assert isinstance(c.poll(0.0)[0], SendStep) and c.dropped == {}
+    silent = clock(sim_limit_s=10, hold_at=(0.1,))
+    start(silent, now=100.0)
+    assert run_step(silent, 0, now=100.0) == [SendHold(1, pytest.approx(0.1))]
+    assert silent.poll(100.0 + HOLD_TIMEOUT_S / 2) == []
+    (end,) = silent.poll(100.0 + HOLD_TIMEOUT_S + 1)
+    assert isinstance(end, Finished) and not end.ok and "the runner did not answer" in end.reason
+
+
+def test_a_live_clock_never_holds() -> None:
+    assert not KillHolds([]).due(5.0) and KillHolds([3.0, 1.0]).times == [1.0, 3.0]
