@@ -44,7 +44,7 @@ from cobot_safety.launch.domain import environment_note
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import ModelError
 from cobot_safety.record import bags
-from cobot_safety.run.faults import FaultKind, parse_fault
+from cobot_safety.run.faults import FaultKind, check_faults, parse_fault
 from cobot_safety.run.graph import GraphOptions, Node, build
 from cobot_safety.run.option_checks import engine, refused
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
@@ -205,6 +205,7 @@ def execute(args: argparse.Namespace, argv: list[str]) -> tuple[int, RunSummary 
         try:
             plan = _options(args, argv)
             nodes = build(plan.graph, summaries)
+            check_faults(plan.faults, [n.name for n in nodes])
             lease = lease_domain_id(args.domain_id) if plan.engine.over_dds else None
         except (ModelError, ValueError, ConfigNotFound, DomainUnavailableError, OSError) as exc:
             print(f"run_graph: error: {exc}", file=sys.stderr)

@@ -81,17 +81,12 @@ class DirectRun:
         self.clock = DirectClock(clock_args, self.bus, self.hosts, name=CLOCK)
         self.clock.on_step = self._kill_due
         self.clock.on_crash = self._crashed
-        self.clock_killed = False
 
     def _kill_due(self) -> None:
         """The kill faults whose time has come, at the start of a step (as composed)."""
         now = self.clock.core.sim_time_s
         while self.kills and now >= self.kills[0].at:
             fault = self.kills.pop(0)
-            if fault.node == CLOCK:
-                self.clock_killed = True
-                self.killed[CLOCK] = round(now, 3)
-                continue
             host = self.clock.leave(fault.node)
             if host is not None:
                 del self.hosts[fault.node]
@@ -120,10 +115,8 @@ def run_direct(nodes: list[Node], plan: RunPlan, stop: StopFlag) -> RunOutcome:
     run = DirectRun(nodes, plan)
     ok, reason = False, "not started"
     try:
-        run.clock.run(lambda: stop.is_set() or run.clock_killed)
-        if run.clock_killed:
-            reason = f"the {CLOCK} was killed at {run.killed[CLOCK]:g} s sim"
-        elif run.clock.finished is None:
+        run.clock.run(stop.is_set)
+        if run.clock.finished is None:
             reason = "stopped by a signal"
         else:
             ok, reason = run.clock.finished.ok, run.clock.finished.reason

@@ -31,6 +31,8 @@ NODES: dict[str, str] = {
     "process_controller": "cobot_twin.nodes.process_node",
     SNOOPER: "cobot_safety.record.snooper",
 }
+# the nodes a silence fault can quiet: the sensor twins (cobot_twin.nodes.sensor_nodes)
+SENSORS = ("laser_scanner", "light_barrier")
 OPERATOR_MODULE = "cobot_twin.nodes.operator_node"
 CLOCK_MODULE = "cobot_safety.sim.clock_node"
 

@@ -75,6 +75,16 @@ def test_what_means_nothing_in_memory_is_refused(args, says, tmp_path, ros_child
     assert f"run_graph: error: {says}" in done.stderr and not (tmp_path / "bag").exists()
 
 
+@pytest.mark.parametrize(("fault", "says"), [("kill:clock@2", "found the clock"), ("kill:nobody@2", "found 'nobody'"),
+                                             ("silence:robot@2", "expected a sensor")])
+def test_a_fault_that_could_not_act_is_refused_before_anything_is_written(fault, says, tmp_path, ros_child_env) -> None:
+    done, s = run_graph("--engine", "direct", "--fault", fault, "--bag", str(tmp_path / "bag"), env=ros_child_env,
+                        timeout=60)
+    assert done.returncode == 2 and s is None, done.stderr
+    assert f"run_graph: error: --fault {fault}: " in done.stderr and says in done.stderr
+    assert not (tmp_path / "bag").exists()
+
+
 def test_a_direct_run_creates_no_ros_context(tmp_path) -> None:
     """In this process: the whole graph runs, and rclpy was never initialised."""
     import rclpy

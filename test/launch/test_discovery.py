@@ -1,6 +1,6 @@
 """wait_for_discovery while a kill fault is due: the killer is asked at every look, and the node it
-killed is neither a failure nor still expected (the nodes may have begun the run before this
-process's view of the graph showed them all; a kill due at 8 s once landed at 11 to 20 s)."""
+killed is neither a failure nor still expected (the nodes may have begun the run, and the clock
+may hold for an early kill, before this process's view of the graph shows them all)."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def test_a_kill_during_discovery_is_done_then_and_tolerated() -> None:
 
     def kill_when_due(kids: list[_Child]) -> None:
         looks.append(len(looks))
-        if len(looks) == 2 and not killed:  # sim time passed the fault's time
+        if len(looks) == 2 and not killed:  # the clock holds for the fault
             killed.add("laser_scanner")
             kids[1].code = -9
 
