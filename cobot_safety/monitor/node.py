@@ -10,7 +10,8 @@ arrived, so a verdict is known within the step of its deciding message;
 live it turns on every arrival and on a 1 Hz timer.  Times are seconds from
 its first turn (a lockstep run's sim time) or, live, from its first message after the
 lead's START: the bag's start, which the verifier counts from, is the recorder's receive time of
-the run's first message.
+the run's first message.  Live, it judges only once its subscriptions have matched every publisher
+it sees (at most MATCH_WAIT_S after its start); what arrived before is counted, not judged.
 At the end (STOP, Ctrl-C) the verifier's finite-trace rule gives the final
 verdicts, which go into the node's summary (run_graph --monitor puts them
 into the run's).
@@ -24,17 +25,21 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.config.folder import ConfigFolder
-from cobot_safety.interface.topics import Device
+from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.monitor.core import Monitor
 from cobot_safety.monitor.decide import Status
 from cobot_safety.monitor.outputs import diagnostic_array, final_status, verdict_message
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common
+from cobot_safety.qos import STATUS_QOS
 from cobot_safety.sim.core import Inbox, LiveTiming, NodeCore, StepInfo
 from cobot_safety.sim.hosting import hosted_process
 from cobot_safety.sim.protocol import Phase
-from cobot_safety.sim.wire import sender_key
+from cobot_safety.sim.wire import PAYLOAD_QOS, sender_key
 
 DIAGNOSTICS_PERIOD_S = 1.0
+# live: the longest the monitor waits, from its start, for its subscriptions to match every publisher its
+# graph shows; then it judges anyway and names the topics (a publisher of incompatible QoS never matches)
+MATCH_WAIT_S = 5.0
 
 
 def _message_class(kind: str) -> Any:
@@ -56,15 +61,21 @@ class MonitorNode(NodeCore):
         self.monitor = Monitor(verify_plan(args.props, setup.topics, args.controller_name))
         self.names: dict[str, str] = {}  # the subscription's resolved name -> the interface file's
         self.several: set[str] = set()  # topics with several publishers: sorted by sender, as the recorder does
+        # the safety mode in force is latched (qos.STATUS_QOS): a monitor that starts after the cell, as deploy's
+        # does, gets it too, not only the changes after it joined
+        latched = setup.topic(Channel.MODE_STATUS).lstrip("/")
         for topic, kind in sorted(self.monitor.topics.items()):
             resolved = self.subscription(_message_class(kind), topic.lstrip("/"),
-                                         sort_key=lambda msg, name=topic: self._order(name, msg))
+                                         sort_key=lambda msg, name=topic: self._order(name, msg),
+                                         qos=STATUS_QOS if topic.lstrip("/") == latched else PAYLOAD_QOS)
             self.names[resolved] = topic
         self.verdicts = self.publisher(_message_class("cobot_msgs/msg/MonitorVerdict"), setup.topic(Device.MONITOR_VERDICTS))
         self.diagnostics = self.publisher(_message_class("diagnostic_msgs/msg/DiagnosticArray"), setup.topic(Device.DIAGNOSTICS))
         self.factors = {o.prop.name: o.prop.factor for o in self.monitor.online}
         self.origin: float | None = None
         self.live_start: float | None = None  # live: the lead's START (ROS time)
+        self.matched = False  # live: every publisher it sees is matched (or MATCH_WAIT_S passed)
+        self.unjudged = 0  # live: messages that arrived before that, and were not judged
         self.last_diagnostics: float | None = None
         self.latencies: list[float] = []  # s: per turn with a change, its start to the diagnostics' publish
         self.final: list[Any] = []
@@ -89,7 +100,28 @@ class MonitorNode(NodeCore):
         robot's /joint_states, a millisecond or two earlier in the same turn of the robot)."""
         if self.live_start is None:
             return step.stamp_s
+        if not self._all_matched(step.stamp_s):
+            return None
         return step.stamp_s if inbox.everything() else None
+
+    def _all_matched(self, now: float) -> bool:
+        """Live, the monitor judges from the first turn at which its subscriptions have matched every
+        publisher it sees.  Started beside a running cell (deploy --monitor), it may have matched the
+        controller's requests but not yet the robot's status: judged then, a request whose answer it
+        could not hear would fail a compliance property the bag passes."""
+        if self.matched:
+            return True
+        unmatched = self.unmatched()
+        waited = now - (self.live_start or now)
+        if unmatched and waited < MATCH_WAIT_S:
+            return False
+        self.matched = True
+        if unmatched:
+            self.host.get_logger().warning(f"judging after {waited:.1f} s although not matched with every publisher of: "
+                                           + ", ".join(unmatched))
+        else:
+            self.host.get_logger().info(f"matched every publisher after {waited:.2f} s: judging from now")
+        return True
 
     def _feed(self, inbox: Inbox, now: float) -> None:
         for topic, msg in sorted(inbox.everything(), key=lambda item: self.names.get(item[0], item[0])):
@@ -99,7 +131,10 @@ class MonitorNode(NodeCore):
         started = time.perf_counter()
         if self.origin is None:
             self.origin = self._origin(step, inbox)
-        now = 0.0 if self.origin is None else step.stamp_s - self.origin
+        if self.origin is None:  # live, before the first message it may judge
+            self.unjudged += len(inbox.everything())
+            return
+        now = step.stamp_s - self.origin
         self._feed(inbox, now)
         # every message up to now has been fed: lockstep, the step's whole inbox; live, what arrived (a later
         # arrival has a later stamp), so what this turn's messages decide is known in this turn
@@ -119,8 +154,10 @@ class MonitorNode(NodeCore):
         return [(n, self.factors[n], s) for n, s in self.monitor.statuses().items()]
 
     def on_stop(self, inbox: Inbox, expected: dict[str, int]) -> None:
-        now = self.monitor.now
-        self._feed(inbox, now)
+        if self.origin is None:
+            self.unjudged += len(inbox.everything())
+        else:
+            self._feed(inbox, self.monitor.now)
         self._finish()
 
     def _finish(self) -> list[Any]:
@@ -132,7 +169,8 @@ class MonitorNode(NodeCore):
     def summary(self) -> dict[str, Any]:
         verdicts = self._finish()
         statuses = self.monitor.statuses()
-        return {**super().summary(), "origin_s": self.origin, "messages": self.monitor.messages, "latencies_s": self.latencies,
+        return {**super().summary(), "origin_s": self.origin, "messages": self.monitor.messages, "unjudged": self.unjudged,
+                "latencies_s": self.latencies,
                 "verdicts": [v.to_json() for v in verdicts],
                 "known_at": {n: s.known_at for n, s in statuses.items() if s.state == "FAIL"},
                 "statuses": {v.name: final_status(v, statuses[v.name]).state for v in verdicts}}

@@ -97,6 +97,8 @@ class Host(Protocol):
 
     def stamp(self) -> Any: ...
 
+    def unmatched(self) -> list[str]: ...
+
     def get_name(self) -> str: ...
 
     def get_logger(self) -> Any: ...
@@ -129,6 +131,12 @@ class NodeCore:
     def stamp(self) -> Any:
         """The current turn's time, for message headers."""
         return self.host.stamp()
+
+    def unmatched(self) -> list[str]:
+        """The core's subscriptions not yet matched with every publisher the host's graph shows: live,
+        a node that joins a running cell misses what those publishers send until they are.  Lockstep,
+        the MATCH handshake has seen to it before the first step; in memory nothing is ever unmatched."""
+        return self.host.unmatched()
 
     def get_name(self) -> str:
         return self.host.get_name()

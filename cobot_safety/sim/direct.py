@@ -95,6 +95,10 @@ class DirectHost(CrashGuard):
         self._sort_keys[name] = sort_key
         return name
 
+    def unmatched(self) -> list[str]:
+        """In memory every subscription reaches every publisher from the start."""
+        return []
+
     def stamp(self) -> TimeMsg:
         """The current step's sim time, for message headers."""
         return to_time_msg(self._last_stamp or 0.0)

@@ -84,6 +84,10 @@ class HostNode(CrashGuard, Node):
     def _arrived(self, topic: str, msg: Any) -> None:
         raise NotImplementedError
 
+    def unmatched(self) -> list[str]:
+        """Subscriptions matched with fewer publishers than this node's view of the graph shows."""
+        return sorted(t for t, s in self._subs.items() if s.get_publisher_count() < self.count_publishers(t))
+
     def _take_inbox(self) -> Inbox:
         """What was buffered, in canonical order (Inbox.canonical); emptied."""
         buffered, self._buffers = self._buffers, {}

@@ -9,6 +9,7 @@ in one process, with no lead and on the environment's domain.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -17,6 +18,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -28,6 +30,8 @@ DEPLOY = [sys.executable, "-m", "cobot_safety.deploy"]
 DRIVERS_TIMEOUT_S = 30
 STOP_TIMEOUT_S = 20
 START_TIMEOUT_S = 30
+# the risk states of the drivers' ready heartbeats and the intrusion, its requests and the devices' answers
+MONITOR_SAW_AT_LEAST = 40  # about 80 here
 
 
 def default_table() -> Path:
@@ -113,7 +117,8 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         drivers = subprocess.run([sys.executable, "-m", "cell_drivers", "--summary", str(drivers_file),
-                                  "--scan-topic", "sick/scan", "--curtain-topic", "plc/curtain"],
+                                  "--scan-topic", "sick/scan", "--curtain-topic", "plc/curtain",
+                                  "--monitored"],
                                  env=ros_child_env, capture_output=True, text=True, timeout=DRIVERS_TIMEOUT_S)
         deploy.send_signal(signal.SIGINT)
         out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
@@ -165,7 +170,10 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
                 if line.split() and line.split()[0] in ("PASS", "FAIL", "INCONCLUSIVE")}
     cell = _cell_properties()
     assert "[deploy] verification: PASS" in out and sorted(verdicts) == cell and set(verdicts.values()) == {"PASS"}, out
-    assert f"[deploy] monitor: {len(cell)} of {len(cell)} properties passed" in out, out
+    # the monitor judged the intrusion, not an empty run: the drivers held it until the monitor judged
+    judged = next(line for line in out.splitlines() if line.startswith("[deploy] monitor: "))
+    assert judged.startswith(f"[deploy] monitor: {len(cell)} of {len(cell)} properties passed"), out
+    assert int(judged.split(" passed, ")[1].split()[0]) >= MONITOR_SAW_AT_LEAST, judged
     monitored = [m for _t, _s, m in messages(bag, "/monitor/verdicts")]
     assert {m.property for m in monitored} <= set(cell), [(m.property, m.state) for m in monitored]
     # ...and offline, by the verifier, given the same topic map and remap
@@ -199,16 +207,10 @@ def test_a_table_of_another_model_runs_when_allowed_stops_on_sigterm_and_the_bag
 
     table, recorded, actual = _table_of_another_model(tmp_path)
     bag = tmp_path / "bag"
-    deploy = subprocess.Popen([*DEPLOY, "--controller", str(table), "--allow-model-mismatch", "--bag", str(bag)],
-                              env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
+    with _deployed("--controller", str(table), "--allow-model-mismatch", "--bag", str(bag), env=ros_child_env) as deploy:
         started = _wait_for_line(deploy, "[deploy] started")
         deploy.send_signal(signal.SIGTERM)
         out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
-    finally:
-        if deploy.poll() is None:
-            deploy.kill()
-            deploy.wait()
     assert started and deploy.returncode == 0, err[-3000:]
     assert "deploy: warning: --allow-model-mismatch" in started
     assert "complete" in out and not bag.with_name("bag.partial").exists()
@@ -219,9 +221,7 @@ def test_a_table_of_another_model_runs_when_allowed_stops_on_sigterm_and_the_bag
 def test_a_monitor_that_dies_leaves_the_deployed_nodes_running(tmp_path: Path, ros_child_env) -> None:
     """--monitor runs in a process of its own: killed, it is reported, and the safety controller goes on."""
     bag = tmp_path / "bag"
-    deploy = subprocess.Popen([*DEPLOY, "--controller", str(default_table()), "--bag", str(bag), "--monitor"],
-                              env=ros_child_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
+    with _deployed("--controller", str(default_table()), "--bag", str(bag), "--monitor", env=ros_child_env) as deploy:
         started = _wait_for_line(deploy, "[deploy] monitor started in its own process (pid ")
         assert started, "the monitor did not start"
         pid = int(started.rsplit("(pid ", 1)[1].split(")")[0])
@@ -230,12 +230,20 @@ def test_a_monitor_that_dies_leaves_the_deployed_nodes_running(tmp_path: Path, r
         assert "ended early (exit -9); the deployed nodes go on" in ended and deploy.poll() is None, ended
         deploy.send_signal(signal.SIGTERM)
         out, err = deploy.communicate(timeout=STOP_TIMEOUT_S)
-    finally:
-        if deploy.poll() is None:
-            deploy.kill()
-            deploy.wait()
     assert deploy.returncode == 0, err[-3000:]
     assert "complete" in out and "[deploy] monitor: no verdicts (it ended with exit -9 and wrote no summary)" in out, out
+
+
+@contextlib.contextmanager
+def _deployed(*args: str, env: dict[str, str]) -> Iterator[subprocess.Popen]:
+    """deploy with ``args``, its output piped; killed at the end if it still runs (a failed assertion)."""
+    process = subprocess.Popen([*DEPLOY, *args], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        yield process
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
 
 
 def _wait_for_line(process: subprocess.Popen, text: str, timeout_s: float = START_TIMEOUT_S) -> str:

@@ -36,6 +36,7 @@ from cobot_msgs.msg import (
     RobotModeRequest,
     SafetyModeRequest,
 )
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -74,6 +75,9 @@ class CellDrivers(Node):
         # would never learn the mode in force
         self.create_subscription(SafetyModeRequest, "safety/mode_status", self._robot_mode, STATUS_QOS)
         self.create_subscription(DistanceMeasurement, "cell/distance", self._distance, PAYLOAD_QOS)
+        self.judging = not args.monitored  # with deploy --monitor: the monitor has published its first diagnostics
+        if args.monitored:
+            self.create_subscription(DiagnosticArray, "/diagnostics", self._diagnostics, PAYLOAD_QOS)
         self.scans: list[float] = []  # stamps of every scan sent
         self.intrusion_stamp: float | None = None
         self.intrusion_sent_at: float | None = None
@@ -158,7 +162,7 @@ class CellDrivers(Node):
                                                       requester="process_controller", reason="cell_drivers"))
             self.requested = True
         if (self.ready_at is None and learned and self.working and normal and self.robot_mode == int(SafetyMode.NORMAL)
-                and self._recorded(ROBOT_TOPICS)):
+                and self._recorded(ROBOT_TOPICS) and self.judging):
             self.ready_at = self.risk_states
         ready = self.ready_at is not None and self.risk_states >= self.ready_at + HEARTBEATS_WHEN_READY
         if not ready:
@@ -173,6 +177,11 @@ class CellDrivers(Node):
             self.after += 1
         else:
             self.done = True
+
+    def _diagnostics(self, _msg: DiagnosticArray) -> None:
+        """The monitor publishes diagnostics only once it judges (every publisher it sees is matched): an
+        intrusion before that would be judged by the offline verification alone."""
+        self.judging = True
 
     def _recorded(self, topics: tuple[str, ...]) -> bool:
         """The recorder has subscribed to ``topics``: the robot (started on its own) may appear after the
@@ -210,6 +219,8 @@ def main() -> int:
     parser.add_argument("--scan-topic", default="scan", help="where the scanner driver publishes")
     parser.add_argument("--curtain-topic", default="cell/light_barrier", help="where the PLC bridge publishes")
     parser.add_argument("--summary", type=Path, required=True)
+    parser.add_argument("--monitored", action="store_true",
+                        help="deploy --monitor: hold the intrusion until the monitor publishes its diagnostics")
     args = parser.parse_args()
     rclpy.init()
     node = CellDrivers(args)
