@@ -17,6 +17,7 @@ import threading
 from collections import deque
 from typing import Protocol
 
+from cobot_safety.encodings import AckKind, StepKind
 from cobot_safety.run.faults import Fault, FaultKind
 
 
@@ -46,7 +47,6 @@ class HoldLink:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
 
-        from cobot_safety.encodings import StepKind
         from cobot_safety.sim.protocol import ACK_TOPIC, HOLD_TOPIC
         from cobot_safety.sim.wire import LATCHED_QOS, from_time_msg
 
@@ -86,13 +86,9 @@ class HoldLink:
         self._acks.publish(self._ack_type(kind=kind, member=member, step=step))
 
     def killed(self, member: str, step: int) -> None:
-        from cobot_safety.encodings import AckKind
-
         self._answer(int(AckKind.KILLED), member, step)
 
     def resume(self, step: int) -> None:
-        from cobot_safety.encodings import AckKind
-
         self._answer(int(AckKind.RESUME), "", step)
 
     def close(self) -> None:
