@@ -8,10 +8,17 @@ range classifier, snooper) run on a real cell without any twin.
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 SAFETY_CONTROLLER = "safety_controller"  # default node name of the safety controller (its requests win)
+ROS_ARGS = "--ros-args"
+
+
+def remap_args(remaps: Sequence[str]) -> list[str]:
+    """The ROS arguments of remap rules ``FROM:=TO`` (``--ros-args -r ... -r ...``; none without rules)."""
+    return [ROS_ARGS, *[x for r in remaps for x in ("-r", r)]] if remaps else []
 
 
 def add_common(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:

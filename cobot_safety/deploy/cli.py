@@ -19,7 +19,6 @@ from cobot_safety.deploy.plan import (
     EXIT_NOT_VERIFIED,
     EXIT_USAGE,
     PROG,
-    ROS_ARGS,
     Deployment,
     modules,
     monitor_command,
@@ -28,6 +27,7 @@ from cobot_safety.deploy.plan import (
     plan,
 )
 from cobot_safety.interface.topics import Channel, Device
+from cobot_safety.node_common import ROS_ARGS, remap_args
 from cobot_safety.record import snooper as snooper_node
 from cobot_safety.record.stamps import stamp_skew
 from cobot_safety.sim.hosting import add_host_options, make_hosted
@@ -135,8 +135,7 @@ def run(deployment: Deployment, ros_args: list[str]) -> int:
 
     signals = StopFlag()
     signals.install()
-    remaps = [ROS_ARGS, *[x for r in deployment.remaps for x in ("-r", r)]] if deployment.remaps else []
-    rclpy.init(args=[PROG, *ros_args, *remaps], signal_handler_options=SignalHandlerOptions.NO)
+    rclpy.init(args=[PROG, *ros_args, *remap_args(deployment.remaps)], signal_handler_options=SignalHandlerOptions.NO)
     try:
         try:
             deployment.bag.parent.mkdir(parents=True, exist_ok=True)

@@ -27,6 +27,7 @@ from cobot_safety.controller.provenance import (
 )
 from cobot_safety.controller.table import PolicyTable
 from cobot_safety.model.source import ModelError
+from cobot_safety.node_common import remap_args
 from cobot_safety.perception import node as classifier_node
 from cobot_safety.record import bags
 from cobot_safety.record import snooper as snooper_node
@@ -40,7 +41,6 @@ EXIT_USAGE = 2
 # a table that cannot be read (TableError), a missing configuration (ConfigNotFound), a bad file
 BAD_INPUT = (ValueError, ModelError, OSError)
 PROG = "python -m cobot_safety.deploy"
-ROS_ARGS = "--ros-args"
 
 # The deployed nodes, in the order they start: the recorder last, so that nothing fails after
 # its bag exists (the UR adapter, with --robot ur, before it: it may find no driver).  The
@@ -167,7 +167,6 @@ def monitor_command(deployment: Deployment, ros_args: list[str]) -> list[str]:
     topic map and remaps, live and unled."""
     config = ["--config", str(deployment.config)] if deployment.config else []
     interface = ["--interface", str(deployment.interface)] if deployment.interface else []
-    remaps = [ROS_ARGS, *[x for r in deployment.remaps for x in ("-r", r)]] if deployment.remaps else []
-    return [*config, *interface, "--props", str(deployment.props), LIVE_FLAG, *ros_args, *remaps]
+    return [*config, *interface, "--props", str(deployment.props), LIVE_FLAG, *ros_args, *remap_args(deployment.remaps)]
 
 

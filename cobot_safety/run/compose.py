@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.launch.child_env import ros_isolation
+from cobot_safety.node_common import remap_args
 from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.outcome import EXIT_FAILED, RunOutcome
 from cobot_safety.run.plan import RunPlan
@@ -66,7 +67,7 @@ def run_composed(nodes: list[Node], domain_id: int, plan: RunPlan, stop: StopFla
 
     for key, value in ros_isolation(domain_id, os.environ).items():
         os.environ[key] = value
-    ros_args = ["--ros-args", *[x for r in plan.remaps for x in ("-r", r)]] if plan.remaps else []
+    ros_args = remap_args(plan.remaps)
     rclpy.init(args=["compose", *ros_args], domain_id=domain_id, signal_handler_options=SignalHandlerOptions.NO)
     made: dict[str, tuple[Any, Any]] = {}
     killed: dict[str, float] = {}

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from cobot_safety.launch import LaunchOptions, run_launch
 from cobot_safety.launch.spec import NodeSpec
+from cobot_safety.node_common import remap_args
 from cobot_safety.run.graph import CLOCK, SNOOPER, Node
 from cobot_safety.run.kill_link import HoldLink, Killer
 from cobot_safety.run.outcome import RunOutcome
@@ -29,7 +30,7 @@ def run_separate(nodes: list[Node], domain_id: int, plan: RunPlan) -> RunOutcome
 
     specs = []
     for node in nodes:
-        ros = ["--ros-args", "-r", f"__node:={node.name}", *[x for r in plan.remaps for x in ("-r", r)]]
+        ros = remap_args([f"__node:={node.name}", *plan.remaps])
         holds = ("--hold-at", ",".join(repr(f.at) for f in plan.kills)) if node.name == CLOCK and plan.kills else ()
         specs.append(NodeSpec(node.name, (sys.executable, "-m", node.module, *node.args, *holds, *ros), node.name))
     link = HoldLink(domain_id) if plan.kills else None
