@@ -140,11 +140,12 @@ def test_section(r: dict[str, Any], cell: Cell, folder: Path, report_dir: Path, 
             f"<code>{escape(r['command'])}</code>")
     body = ""
     if r.get("timeline"):
-        data = _timeline_png(r, cell, folder)
-        if embed or not (folder / TIMELINE).is_file():
+        picture = folder / TIMELINE
+        data = None if not embed and picture.is_file() else _timeline_png(r, cell, folder)  # a linked file is not read
+        if data is not None and (embed or not picture.is_file()):
             src = _embedded(data)
         else:
-            src = escape((folder / TIMELINE).relative_to(report_dir).as_posix())
+            src = escape(picture.relative_to(report_dir).as_posix())
         body += f"<br><img loading='lazy' alt='timeline of {timeline_label(r['test'])}' src='{src}'>"
     for name in r.get("snapshots", []):
         picture = folder / "snapshots" / name
