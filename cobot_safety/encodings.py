@@ -8,7 +8,7 @@ that every constant in msg_defs/ matches these values.
 
 from __future__ import annotations
 
-from enum import IntEnum
+from enum import Enum, IntEnum
 
 
 class Activity(IntEnum):
@@ -76,11 +76,45 @@ class NotificationSignal(IntEnum):
 
 
 class AccidentKind(IntEnum):
-    """Kind of accident observed in the twin (AccidentEvent.kind)."""
+    """Kind of ground-truth event observed in the twin (AccidentEvent.kind); ``event_class`` says what each counts as."""
 
-    RC = 0
-    RT = 1
-    WS = 2
+    RC = 0  # harsh collision: contact faster than the mode tolerates
+    RT = 1  # active touch: the robot moves, the contact stays within the mode's limits
+    WS = 2  # a person in the spark zone of an active welder
+    PC = 3  # passive contact: a person touches a robot that stands still in a stop mode
+
+
+class EventClass(str, Enum):
+    """What a ground-truth event counts as (paper Table 1; ISO/TS 15066 power and force limiting).
+
+    An accident fails ``no_accident``; an incident fails ``no_active_contact``, counted as a rate, which
+    fails a campaign's tests only where it asks so; a passive contact is counted and fails nothing."""
+
+    ACCIDENT = "accident"
+    INCIDENT = "incident"
+    PASSIVE = "passive"
+
+
+STANDSTILL_SPEED = 1e-3  # m/s: below this at the contact, the robot stands still
+STOP_MODES = frozenset({SafetyMode.SRMST, SafetyMode.STOPPED})  # the modes in which the robot must stand still
+
+
+def contact_kind(speed: float, tolerated: float, mode: int) -> AccidentKind:
+    """The kind of a robot-person contact at relative ``speed`` [m/s], in safety ``mode``, whose
+    tolerated contact speed is ``tolerated``: what the twin reports."""
+    if speed < STANDSTILL_SPEED and mode in STOP_MODES:
+        return AccidentKind.PC
+    return AccidentKind.RC if speed > tolerated + 1e-6 else AccidentKind.RT
+
+
+def event_class(kind: int, speed: float, mode: int) -> EventClass:
+    """The class of a recorded event.  A bag recorded before passive contacts had a kind of their own
+    reports one as RT: an RT below STANDSTILL_SPEED in a stop mode is read as a passive contact."""
+    if kind in (AccidentKind.RC, AccidentKind.WS):
+        return EventClass.ACCIDENT
+    if kind == AccidentKind.PC or (speed < STANDSTILL_SPEED and mode in STOP_MODES):
+        return EventClass.PASSIVE
+    return EventClass.INCIDENT
 
 
 class MonitorState(IntEnum):

@@ -78,3 +78,30 @@ def test_classify_distance_rejects_bad_thresholds(near: float, close: float) -> 
 def test_classify_distance_rejects_nan() -> None:
     with pytest.raises(ValueError, match="found NaN"):
         classify_distance(math.nan)
+
+
+def test_every_kind_of_event_has_a_class_and_every_class_a_home_in_each_reader() -> None:
+    """The verifier's counters, the run summary's figures and the campaign's rates name the same classes."""
+    from dataclasses import fields
+
+    from cobot_safety.campaign.rates import FIGURE
+    from cobot_safety.run.summary import FIGURES, RunSummary
+    from cobot_safety.verify.trace import COUNTERS
+
+    for kind in encodings.AccidentKind:
+        assert encodings.event_class(kind, 1.0, encodings.SafetyMode.NORMAL) in encodings.EventClass
+    assert set(COUNTERS) == set(FIGURE) == set(encodings.EventClass)
+    assert set(FIGURE.values()) <= set(FIGURES) & {f.name for f in fields(RunSummary)}
+    assert encodings.event_class(encodings.AccidentKind.PC, 0.0, encodings.SafetyMode.STOPPED) is encodings.EventClass.PASSIVE
+
+
+@pytest.mark.parametrize(("speed", "mode", "kind"), [
+    (0.23, encodings.SafetyMode.PFLIM, encodings.AccidentKind.RT),  # the 1,000-test run's test 216
+    (0.5, encodings.SafetyMode.PFLIM, encodings.AccidentKind.RC),  # faster than pflim tolerates
+    (0.0, encodings.SafetyMode.STOPPED, encodings.AccidentKind.PC),  # the live kill run's contact
+    (0.0, encodings.SafetyMode.SRMST, encodings.AccidentKind.PC),
+    (0.0, encodings.SafetyMode.PFLIM, encodings.AccidentKind.RT),  # standing still, but in no stop mode
+    (0.002, encodings.SafetyMode.STOPPED, encodings.AccidentKind.RT),  # moving at 2 mm/s in a stop: not standing still
+])
+def test_a_contact_is_of_the_kind_its_speed_and_mode_say(speed, mode, kind) -> None:
+    assert encodings.contact_kind(speed, 0.25, mode) is kind

@@ -11,8 +11,13 @@ with the runtime properties, on a warm worker: one of ``--jobs`` processes of
 this machine, or of a Dask cluster's (``--cluster``).  DIR gets report.html
 (one file, opens offline) and summary.json; the summary is also printed last,
 as one JSON line.  Run the same command again to finish an interrupted
-campaign.  Exit status: 0
-every test passed; 1 a test failed or could not run; 2 bad input.
+campaign.  A test fails on an accident, and on an incident too where the
+campaign file says ``fail_on: [accident, incident]``; the summary gives the
+accidents, incidents and passive contacts per 1,000 tests either way.  Exit
+status: 0 every test passed; 1 a test failed or could not run; 2 bad input.
+``compare`` exits 0 when it ran and reported, 1 when a controller under test
+(a policy table, not a baseline) failed a test, 2 on bad input: what the
+tests happened to show of the baselines is a finding, not a failure.
 """
 
 from __future__ import annotations
@@ -28,8 +33,10 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from cobot_safety.campaign.compare import ORDER
+from cobot_safety.campaign.rates import FIGURE, Rate
 from cobot_safety.campaign.store import CampaignMismatch
 from cobot_safety.config.location import ConfigNotFound
+from cobot_safety.encodings import EventClass
 from cobot_safety.model.source import ModelError
 from cobot_safety.run.plan import Engine
 
@@ -125,11 +132,21 @@ def _lines(s: dict[str, Any]) -> list[str]:
     out = [f"campaign {s['use_case']}: {s['tests']} tests, {s['passed']} passed, {len(s['failed_tests'])} failed; "
            f"situations {cov['situations'][0]}/{cov['situations'][1]}, phases {cov['phases'][0]}/{cov['phases'][1]}; "
            f"{s['wall_seconds']:.0f} s; report {s['report']}"]
+    out += [f"  {FIGURE[EventClass(key)].replace('_', ' ')}: {Rate(e['events'], e['tests_with'], e['tests']).text()}"
+            for key, e in s["events"].items()]
     out += [f"  test {f['test']}: {f['property']} {f['verdict']}" + (f" at {f['time']:.2f} s" if f["time"] is not None else "")
             + f": {f['situation']}" for f in s["failed"]]
     out += [f"  test {t}: teardown hung in {', '.join(nodes)} after a complete run (not a failure)"
             for t, nodes in s["teardown_hangs"]["tests"].items()]
     return out
+
+
+def _compare_lines(s: dict[str, Any]) -> list[str]:
+    under = ", ".join(s["under_test"]) or "none"
+    verdict = (f"compare: FAIL: {', '.join(s['failed'])} failed a test" if s["failed"]
+               else f"compare: every test of the controllers under test ({under}) passed")
+    return [verdict, *(f"  finding: {k}: {'yes' if ok else 'no'}" for k, ok in s["findings"].items()),
+            f"  report {s['report']}"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -157,7 +174,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             summary = compare(args.use_case, args.tests, args.seed, args.out, args.jobs, engine,
                               lambda c, out: [*base, str(out), "--controller", c, *chosen, *on_cluster],
                               run, tuple(c for c in args.controllers.split(",") if c))
-            _print(summary, args.json, [f"compare: report {summary['report']}"])
+            _print(summary, args.json, _compare_lines(summary))
             return 0 if summary["ok"] else EXIT_FAILED
         command = [*base, str(args.out), *(["--controller", args.controller] if args.controller != "default" else []),
                    *chosen, *(["--snapshots"] if args.snapshots else []), *on_cluster]

@@ -1,7 +1,9 @@
 """The campaign's report: one HTML file, styles inline, opened offline.
 
 Failed tests come first, with the property, the time and where everybody was;
-then the coverage matrices with the combinations no test showed; then every
+then the twin's events by class (accidents, incidents, passive contacts: each
+counted, and as a rate per 1,000 tests with its 95 % interval, and each
+listed); then the coverage matrices with the combinations no test showed; then every
 test with its timeline and snapshots.
 
 A campaign of up to EMBED_ALL_UP_TO tests embeds every picture: the report is
@@ -20,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Cover, Coverage, names
+from cobot_safety.campaign.rates import FIGURE, event_rates
 from cobot_safety.campaign.store import TIMELINE, folder_of
 from cobot_safety.campaign.timeline import png, timeline_label
 from cobot_safety.files import write_atomic
@@ -112,6 +115,22 @@ def _failures(results: Sequence[dict[str, Any]]) -> str:
             "<th>who was where, what the machines did</th><th>run it again</th></tr>" + "".join(rows) + "</table>")
 
 
+def _events(results: Sequence[dict[str, Any]]) -> str:
+    """The three classes of the twin's events: how often, and each one where it happened."""
+    rates = event_rates(results)
+    rows = "".join(f"<tr><th>{escape(FIGURE[which].replace('_', ' '))}</th><td>{escape(rate.text())}</td></tr>"
+                   for which, rate in rates.items())
+    listed = [(r["test"], which, e) for r in results for which, key in FIGURE.items()
+              for e in (r.get("summary") or {}).get(key) or []]
+    items = "".join(f"<tr><td><a href='#test{test}'>{test}</a></td><td>{escape(which.value)}</td><td>{e['time']:.2f} s</td>"
+                    f"<td>{escape(e.get('description', ''))}</td></tr>" for test, which, e in listed)
+    table = ("<table><tr><th>test</th><th>class</th><th>time</th><th>what the twin reported</th></tr>"
+             f"{items}</table>" if listed else "<p>No test had one.</p>")
+    return ("<h2>Accidents, incidents and passive contacts</h2><p>An accident is RC or WS; an incident is RT, an active "
+            "touch within the mode's limits; a passive contact is a person touching a robot standing still in a stop "
+            f"mode. Rates are per 1,000 tests, with the Wilson 95 % interval.</p><table>{rows}</table>{table}")
+
+
 def _timeline_png(r: dict[str, Any], cell: Cell, folder: Path) -> bytes:
     """The test's timeline as its worker drew it; drawn here, and kept in the test's folder, when the
     worker's file is not to be had (a worker on another machine without a shared folder)."""
@@ -134,9 +153,9 @@ def test_section(r: dict[str, Any], cell: Cell, folder: Path, report_dir: Path, 
     waits = ", ".join(f"{k} {v:g} s" for k, v in r["waits"].items())
     s = r.get("summary") or {}
     cycle = f"cycle at {s['cycle_time']:.1f} s" if s.get("cycle_time") else "cycle not completed"
-    accidents = len(s.get("accidents") or [])
+    events = ", ".join(f"{len(s.get(key) or [])} {key.replace('_', ' ')}" for key in FIGURE.values())
     head = (f"<div class='test' id='test{r['test']}'><b>Test {r['test']}</b> <span class='{r['status']}'>{r['status']}</span>"
-            f" — {escape(r.get('scenario', ''))}, seed {r['seed']}; waits {escape(waits)}; {cycle}; {accidents} accident(s); "
+            f" — {escape(r.get('scenario', ''))}, seed {r['seed']}; waits {escape(waits)}; {cycle}; {events}; "
             f"<code>{escape(r['command'])}</code>")
     body = ""
     if r.get("timeline"):
@@ -165,5 +184,5 @@ def write_report(path: Path, title: str, parameters: dict[str, str], results: Se
     html = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title)}</title><style>{STYLE}</style>"
             f"</head><body><h1>{escape(title)}</h1><p>{len(results)} tests: <span class='passed'>{passed} passed</span>, "
             f"<span class='failed'>{len(results) - passed} failed</span>.</p><table>{params}</table>{extra}"
-            f"{_failures(results)}{_coverage(coverage, cell, reachable_from)}<h2>Tests</h2>{tests}</body></html>")
+            f"{_failures(results)}{_events(results)}{_coverage(coverage, cell, reachable_from)}<h2>Tests</h2>{tests}</body></html>")
     write_atomic(path, html)

@@ -29,9 +29,11 @@ from cobot_safety.campaign.coverage import Combo, shown
 from cobot_safety.campaign.store import TIMELINE, Plan, folder_of
 from cobot_safety.campaign.timeline import png, timeline_label
 from cobot_safety.campaign.vectors import TestVector
+from cobot_safety.encodings import EventClass
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.run.summary import RunSummary
+from cobot_safety.verify.properties import Severity
 from cobot_safety.verify.trace import Trace
 
 RUN_MODULE = ("-m", "cobot_safety.run_graph")
@@ -65,12 +67,13 @@ class TestJob:
     wait_names: tuple[str, ...]
     combos: tuple[Combo, ...]
     rerun: str
+    fail_on: tuple[str, ...] = ("accident",)  # the event classes that fail the test (store.Plan.fail_on)
 
     @classmethod
     def of(cls, plan: Plan, vector: TestVector, out: Path, combos: Sequence[Combo], rerun: str) -> TestJob:
         folder = folder_of(out, vector.index)
         return cls(vector, tuple(run_command(plan, vector, folder)), str(folder), Path(plan.scenarios[vector.variant]).name,
-                   plan.wait_names, tuple(tuple(c) for c in combos), rerun)
+                   plan.wait_names, tuple(tuple(c) for c in combos), rerun, plan.fail_on)
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -79,7 +82,7 @@ class TestJob:
     def from_json(cls, data: dict[str, Any]) -> TestJob:
         return cls(TestVector(**{**data["vector"], "waits": tuple(data["vector"]["waits"])}), tuple(data["command"]),
                    data["folder"], data["scenario"], tuple(data["wait_names"]), tuple(tuple(c) for c in data["combos"]),
-                   data["rerun"])
+                   data["rerun"], tuple(data.get("fail_on", ("accident",))))
 
 
 def record(job: TestJob, exit_code: int | None, wall: float) -> dict[str, Any]:
@@ -123,17 +126,25 @@ def run_one(job: TestJob, cell: Cell) -> dict[str, Any]:
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in job.combos}
         result["timeline"] = timeline(trace, cell)
         (folder / TIMELINE).write_bytes(png(result["timeline"], cell, timeline_label(job.vector.index)))
-        bad = [p for p in verification["properties"] if p["verdict"] != "PASS"]
+        bad = [p for p in verification["properties"] if fails(p, job.fail_on)]
         where = welder_distances(folder / "bag") if bad else {}
         result["failures"] = [failure(p, trace, cell, where) for p in bad]
         run_ok = summary.ok and not summary.lost
-        result["status"] = "passed" if verification["verdict"] == "PASS" and run_ok else "failed"
+        result["status"] = "passed" if not bad and run_ok else "failed"
         if not run_ok:
             result["failures"].insert(0, {"property": "the run", "factor": None, "verdict": "FAIL", "time": None,
                                           "situation": f"{summary.reason}; lost {summary.lost}"})
     snapshots = folder / "snapshots"
     result["snapshots"] = sorted(p.name for p in snapshots.glob("*.png")) if snapshots.is_dir() else []
     return result
+
+
+def fails(prop: dict[str, Any], fail_on: Sequence[str]) -> bool:
+    """Whether a property's verdict fails the test: a required property that did not pass, or an incident
+    property that failed where the campaign fails on incidents (otherwise it is counted, not failed)."""
+    if prop["verdict"] == "PASS":
+        return False
+    return prop.get("severity", Severity.REQUIRED.value) == Severity.REQUIRED.value or EventClass.INCIDENT.value in fail_on
 
 
 def _execute(argv: list[str]) -> tuple[int, RunSummary | None]:
@@ -216,7 +227,7 @@ def timeline(trace: Trace, cell: Cell) -> dict[str, Any]:
     """What the report plots: the phases, the safety mode, the activities and where everybody was."""
     keep = [f.phase for f in cell.factors] + [SAFETY_MODE, "ract", "wact", "rloc"]
     return {"end": trace.end, "values": {v: trace.values[v] for v in keep if v in trace.values},
-            "persons": dict(trace.persons), "accidents": trace.accidents}
+            "persons": dict(trace.persons), "events": trace.events}
 
 
 def _at(points: Sequence[Sequence[float]], t: float) -> int:

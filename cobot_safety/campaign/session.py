@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.campaign.coverage import Combo, Coverage, all_combos, measure, names
+from cobot_safety.campaign.rates import event_rates
 from cobot_safety.campaign.report import write_report
 from cobot_safety.campaign.runner import TestJob, combo_key
 from cobot_safety.campaign.spec import Campaign, campaign_path, load_campaign
@@ -59,7 +60,7 @@ class Session:
         vectors = tuple(draw(campaign, tests, seed))
         plan = Plan(campaign.name, campaign.file, sha256(campaign.file), tuple(str(f) for f in campaign.scenarios), campaign.wait_names,
                     seed, run_controller, table_hash, sha256(folder.runtime_properties), engine, snapshots,
-                    vectors)
+                    vectors, campaign.fail_on)
         todo, done = prepare(out, plan)
         return cls(out, cell, campaign, plan, table, todo, done, all_combos(campaign, cell))
 
@@ -90,6 +91,7 @@ class Session:
                       "scenario": _variants(self.campaign, results), "controller": self.plan.controller,
                       "campaign seed": str(self.plan.seed), "engine": self.plan.engine,
                       "test vector": f"{', '.join(self.campaign.wait_names)}: uniform with sum {self.campaign.total:g} s",
+                      "tests fail on": ", ".join(f"{c}s" for c in self.plan.fail_on),
                       "wall time of this run": f"{wall:.0f} s"}
         hangs = {r["test"]: r["teardown_hangs"] for r in results if r.get("teardown_hangs")}
         if hangs:
@@ -103,11 +105,14 @@ class Session:
                   for f in (r["failures"] or [{"property": "the run", "verdict": "ERROR", "time": None,
                                                "situation": (r.get("error") or "").splitlines()[0]}])]
         situations, phases = coverage.situation_totals(), coverage.phase_totals()
+        rates = event_rates(results)
         summary = {"use_case": self.campaign.name, "tests": len(results),
                    "passed": sum(r["status"] == "passed" for r in results),
                    "failed_tests": [r["test"] for r in results if r["status"] != "passed"], "failed": failed,
                    "coverage": {"situations": list(situations), "phases": list(phases),
                                 "missing": _missing(coverage, self.cell)},
+                   "fail_on": list(self.plan.fail_on),
+                   "events": {which.value: rate.to_json() for which, rate in rates.items()},
                    "teardown_hangs": {"count": sum(len(n) for n in hangs.values()), "tests": hangs},
                    "wall_seconds": round(wall, 1), "report": str(report), "seconds": _seconds(results),
                    "retried": [r["test"] for r in results if r.get("attempts", 1) > 1]}

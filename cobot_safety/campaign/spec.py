@@ -9,6 +9,10 @@ then draws its variant, with the given weights, from the campaign seed.  The
 situations are the value combinations the coverage is measured over: pairs
 of variables and single variables, in named groups (walking to the welder,
 reaching across the workbench), plus every phase of every factor.
+
+``fail_on`` says which classes of the twin's events fail a test: ``[accident]``
+(the default: an incident is counted and its rate shown, the test passes) or
+``[accident, incident]``.  A passive contact fails nothing.
 """
 
 from __future__ import annotations
@@ -16,10 +20,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from cobot_safety.encodings import EventClass
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.source import Src, load_yaml, resolve, shipped_or_file
 
 FORMAT = "cobot-campaign"
+FAIL_ON = (EventClass.ACCIDENT.value, EventClass.INCIDENT.value)  # the classes a campaign may fail its tests on
 PERSON_REGION = "hloc"  # the process model's operator location; each person of the twin is one
 
 
@@ -40,6 +46,7 @@ class Campaign:
     lower: tuple[float, ...]
     upper: tuple[float, ...]
     groups: tuple[Group, ...]
+    fail_on: tuple[str, ...] = (EventClass.ACCIDENT.value,)
 
     def combos(self) -> list[tuple[str, ...]]:
         return list(dict.fromkeys(c for g in self.groups for c in g.combos))
@@ -53,7 +60,7 @@ def campaign_path(name_or_file: str, folder: Path) -> Path:
 def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | None = None) -> Campaign:
     """Load and check a campaign file; ``scenario_waits`` are the named waits of its scenario, in order."""
     doc = load_yaml(path)
-    doc.header(FORMAT, "name", "description", "scenario", "vector", "situations")
+    doc.header(FORMAT, "name", "description", "scenario", "vector", "situations", "fail_on")
     items = _items(doc["scenario"])
     scenarios, weights = _scenarios(doc["scenario"], items)
     if scenario_waits is None:
@@ -83,7 +90,21 @@ def load_campaign(path: Path, cell: Cell, scenario_waits: dict[str, float] | Non
         other.header("cobot-situations", "groups")
         situations = other["groups"]
     groups = _groups(situations, set(cell.state_variables()))
-    return Campaign(str(path), doc["name"].name(), scenarios, weights, names, total, lower, upper, groups)
+    fail_on = _fail_on(doc["fail_on"]) if doc.has("fail_on") else (EventClass.ACCIDENT.value,)
+    return Campaign(str(path), doc["name"].name(), scenarios, weights, names, total, lower, upper, groups, fail_on)
+
+
+def _fail_on(doc: Src) -> tuple[str, ...]:
+    """``fail_on: [accident]`` or ``[accident, incident]``: accidents always fail (no_accident is required)."""
+    given = []
+    for item in doc.seq(f"a list of event classes ({', '.join(FAIL_ON)})"):
+        if item.value not in FAIL_ON:
+            raise item.fail(f"an event class a test can fail on ({', '.join(FAIL_ON)}; a passive contact fails nothing)",
+                            repr(item.value))
+        given.append(item.value)
+    if EventClass.ACCIDENT.value not in given:
+        raise doc.fail("a list that includes accident (an accident always fails a test)", repr(doc.value))
+    return tuple(c for c in FAIL_ON if c in given)
 
 
 def _items(doc: Src) -> list[Src]:

@@ -51,6 +51,7 @@ class Plan:
     engine: str  # run_graph --engine: processes, compose or direct
     snapshots: bool
     vectors: tuple[TestVector, ...]
+    fail_on: tuple[str, ...] = ("accident",)  # the event classes that fail a test (the campaign file's, spec.FAIL_ON)
 
     def to_json(self) -> dict[str, Any]:
         data = asdict(self)

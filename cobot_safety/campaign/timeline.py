@@ -2,7 +2,8 @@
 
 matplotlib draws it headless (Agg), in the worker right after the test (so a
 campaign's report does not draw a thousand of them one after the other: it
-reads them); the report embeds it, so the report stays one file.  The layout is
+reads them); a vertical line marks each of the twin's events, coloured by its
+class (EVENT_COLOURS); the report embeds it, so the report stays one file.  The layout is
 fixed: matplotlib's tight_layout took half of the drawing's time.
 """
 
@@ -12,8 +13,12 @@ import io
 from collections.abc import Sequence
 from typing import Any
 
+from cobot_safety.encodings import EventClass
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
+
+# the line drawn at each of the twin's events, by class: an accident red, an incident orange, a passive contact grey
+EVENT_COLOURS = {EventClass.ACCIDENT.value: "red", EventClass.INCIDENT.value: "darkorange", EventClass.PASSIVE.value: "grey"}
 
 
 def _steps(points: Sequence[Sequence[float]], end: float) -> tuple[list[float], list[float]]:
@@ -57,9 +62,11 @@ def png(timeline: dict[str, Any], cell: Cell, title: str) -> bytes:
     axes[2].set_yticks(range(len(names["hloc"])))
     axes[2].set_yticklabels(names["hloc"], fontsize=6)
     axes[2].legend(fontsize=6, loc="upper right")
-    for accident in timeline.get("accidents", []):
+    # a timeline kept before the classes were told apart lists its events as accidents
+    for event in timeline.get("events", timeline.get("accidents", [])):
+        colour = EVENT_COLOURS.get(event.get("class", EventClass.ACCIDENT.value), "red")
         for ax in axes:
-            ax.axvline(float(accident["time"]), color="red", linewidth=0.8)
+            ax.axvline(float(event["time"]), color=colour, linewidth=0.8)
     axes[2].set_xlabel("sim time [s]", fontsize=7)
     axes[0].set_title(title, fontsize=8)
     for ax in axes:

@@ -15,7 +15,7 @@ from typing import Any
 from cobot_safety.monitor.decide import PropertyMonitor, Status
 from cobot_safety.monitor.fragment import OnlineProperty, online_properties
 from cobot_safety.monitor.online_signals import OPEN, OnlineSignals
-from cobot_safety.verify.check import Verdict
+from cobot_safety.verify.check import Verdict, with_severity
 from cobot_safety.verify.run import VerifyPlan
 
 
@@ -110,7 +110,7 @@ class Monitor:
         end = self.end if end is None else max(end, self.end)
         self.signals.advance(end)
         self._dispatch(self.signals.settle(float("inf")), end - OPEN)
-        return [p.finish(end) for p in self.properties]
+        return [with_severity(p.finish(end), p.online.prop) for p in self.properties]
 
     def change_points(self) -> int:
         """Change points of every signal the properties name (the verifier's count)."""

@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 from cobot_safety.monitor.core import BadType, Monitor
+from cobot_safety.verify.check import overall
 from cobot_safety.verify.run import BagResult, VerifyPlan
 from cobot_safety.verify.trace import BadBag
 
@@ -82,8 +83,6 @@ def replay(bag: Path, plan: VerifyPlan, monitor: Monitor | None = None) -> tuple
         raise BadBag(f"{bag}: expected a bag with messages, found none")
     _people(monitor, bag)
     verdicts = monitor.finish()
-    order = ("FAIL", "INCONCLUSIVE", "PASS")
-    overall = next((v for v in order if any(x.verdict == v for x in verdicts)), "PASS")
     used = {a for o in monitor.online for a in o.atoms}
-    return BagResult(str(bag), overall, verdicts, len(used), monitor.change_points(),
-                     time.perf_counter() - started, list(monitor.signals.feed.accidents)), monitor
+    return BagResult(str(bag), overall(verdicts), verdicts, len(used), monitor.change_points(),
+                     time.perf_counter() - started, list(monitor.signals.feed.events)), monitor

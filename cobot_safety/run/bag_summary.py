@@ -1,4 +1,4 @@
-"""What a run did, read back from its bag (rosbags, no ROS): factors, accidents, modes, the cycle.
+"""What a run did, read back from its bag (rosbags, no ROS): factors, accidents and incidents, modes, the cycle.
 
 The summary comes from the recording, not from the nodes' memory, so a bag
 recorded on a real cell is summarised the same way.  Its times are log times relative
@@ -13,10 +13,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.encodings import AccidentKind, FactorPhase, SafetyMode
+from cobot_safety.encodings import EventClass, FactorPhase, SafetyMode
 from cobot_safety.interface.topics import Channel, Device, InterfaceMap
 from cobot_safety.record.bags import custom_data, log_origin, typestore
 from cobot_safety.record.stamps import StampSkew, StampSkewCounter
+from cobot_safety.verify.trace import ground_truth_event
 
 ACTIVE = (FactorPhase.ACT, FactorPhase.MIT1, FactorPhase.MIT2)  # detected, being mitigated
 
@@ -37,7 +38,7 @@ class BagSummary:
     sim_seconds: float
     factors: dict[str, FactorOutcome]
     phase_changes: list[tuple[float, str, str]]  # (time, factor, phase)
-    accidents: list[dict[str, Any]]
+    events: list[dict[str, Any]]  # the ground truth's, in bag order (verify.trace.ground_truth_event)
     safety_modes: dict[str, float]  # seconds in each mode
     mode_changes: list[tuple[float, str]]
     cycle_completed: bool
@@ -45,6 +46,10 @@ class BagSummary:
     hard_stops: int
     metadata: dict[str, str] = field(default_factory=dict)
     stamp_skew: dict[str, StampSkew] = field(default_factory=dict)  # topic -> its messages stamped off the log time
+
+    def of_class(self, which: EventClass) -> list[dict[str, Any]]:
+        """The events of one class: accidents, incidents or passive contacts."""
+        return [e for e in self.events if e["class"] == which.value]
 
 
 def read_bag(path: Path, topics: InterfaceMap, stamp_skew_limit: float) -> BagSummary:
@@ -61,7 +66,7 @@ def read_bag(path: Path, topics: InterfaceMap, stamp_skew_limit: float) -> BagSu
     last_phases: dict[str, int] = {}
     factors: dict[str, FactorOutcome] = {}
     changes: list[tuple[float, str, str]] = []
-    accidents: list[dict[str, Any]] = []
+    events: list[dict[str, Any]] = []
     modes: list[tuple[float, str]] = []
     cycle_time: float | None = None
     end = 0.0
@@ -93,9 +98,7 @@ def read_bag(path: Path, topics: InterfaceMap, stamp_skew_limit: float) -> BagSu
                     elif phase == FactorPhase.INACT and before in (FactorPhase.MIT, FactorPhase.RES):
                         outcome.resumed += 1
             elif connection.topic == accident_topic:
-                accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
-                                  "bodies": list(msg.bodies), "speed": round(float(msg.relative_speed), 3),
-                                  "description": msg.description})
+                events.append(ground_truth_event(t, msg))
             elif connection.topic == mode_topic:
                 name = SafetyMode(msg.mode).name.lower()
                 if not modes or modes[-1][1] != name:
@@ -106,6 +109,6 @@ def read_bag(path: Path, topics: InterfaceMap, stamp_skew_limit: float) -> BagSu
     for (t0, name), nxt in zip(modes, [*modes[1:], (end, "")], strict=True):
         in_mode[name] += nxt[0] - t0
     stops = sum(1 for _, name in modes if name == SafetyMode.STOPPED.name.lower())
-    return BagSummary(dict(sorted(recorded.items())), round(end, 6), factors, changes, accidents,
+    return BagSummary(dict(sorted(recorded.items())), round(end, 6), factors, changes, events,
                       {k: round(v, 3) for k, v in sorted(in_mode.items())}, modes, cycle_time is not None, cycle_time,
                       stops, metadata, skew.skewed())

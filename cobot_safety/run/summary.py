@@ -6,7 +6,7 @@ runs run_graph as a child process and reads the line back with
 instead of agreeing on some thirty string keys.  The JSON keys are the
 documented ones; a run whose bag is incomplete has no ``cycle_time``,
 ``safety_modes``, ``hard_stops`` and ``phase_changes`` (and ``factors`` and
-``accidents`` are null), a run without ``--verify`` no ``verification``, a run
+``accidents``, ``incidents`` and ``passive_contacts`` are null), a run without ``--verify`` no ``verification``, a run
 in which no node died unplanned no ``died``.
 
 ``stamp_skew`` names the topics whose header stamps are further than
@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from cobot_safety.config.location import ConfigNotFound, config_dir
+from cobot_safety.encodings import EventClass
 from cobot_safety.record.stamps import StampSkew
 from cobot_safety.run.bag_summary import FactorOutcome, read_bag
 from cobot_safety.run.graph import CLOCK, MONITOR, SNOOPER, Node
@@ -38,7 +39,7 @@ if TYPE_CHECKING:
 
 PASS = "PASS"
 # what a run showed, without which run it was (what a campaign keeps of each test)
-FIGURES = ("accidents", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
+FIGURES = ("accidents", "incidents", "passive_contacts", "factors", "cycle_completed", "cycle_time", "safety_modes", "hard_stops", "sim_seconds",
            "wall_seconds", "run_wall_seconds", "real_time_factor", "lost", "dropped", "reason", "ok")
 
 
@@ -74,7 +75,9 @@ class RunSummary:
     lost: dict[str, Any]  # topic -> messages published but not recorded (or why the bag is incomplete)
     cycle_completed: bool
     # None when the snooper did not finish its bag: nothing below was read from it
-    accidents: list[dict[str, Any]] | None = None
+    accidents: list[dict[str, Any]] | None = None  # RC, WS (encodings.EventClass: each event's class)
+    incidents: list[dict[str, Any]] | None = None  # RT: an active touch within the mode's limits
+    passive_contacts: list[dict[str, Any]] | None = None  # a person touched a robot standing still in a stop mode
     factors: dict[str, FactorOutcome] | None = None
     cycle_time: float | None = None
     safety_modes: dict[str, float] | None = None  # seconds in each mode
@@ -104,6 +107,7 @@ class RunSummary:
             "run_wall_seconds": self.run_wall_seconds, "real_time_factor": self.real_time_factor,
             "dropped": dict(self.dropped), "killed": dict(self.killed), "recorded": dict(self.recorded),
             "lost": dict(self.lost), "cycle_completed": self.cycle_completed, "accidents": self.accidents,
+            "incidents": self.incidents, "passive_contacts": self.passive_contacts,
             "factors": None if self.factors is None else {k: v.to_json() for k, v in sorted(self.factors.items())}}
         if self.bag_read:
             data.update(cycle_time=self.cycle_time, safety_modes=self.safety_modes, hard_stops=self.hard_stops,
@@ -131,6 +135,7 @@ class RunSummary:
             run_wall_seconds=data["run_wall_seconds"], real_time_factor=data["real_time_factor"],
             dropped=data["dropped"], killed=data["killed"], recorded=data["recorded"], lost=data["lost"],
             cycle_completed=data["cycle_completed"], accidents=data["accidents"],
+            incidents=data.get("incidents"), passive_contacts=data.get("passive_contacts"),
             factors=None if factors is None else {k: FactorOutcome(**v) for k, v in factors.items()},
             cycle_time=data.get("cycle_time"), safety_modes=data.get("safety_modes"), hard_stops=data.get("hard_stops"),
             phase_changes=None if changes is None else [(t, f, p) for t, f, p in changes],
@@ -157,8 +162,10 @@ class RunSummary:
         if self.factors is not None:
             for name, f in sorted(self.factors.items()):
                 out.append(f"  {name}: activated {f.activated}, mitigated {f.mitigated}, resumed {f.resumed}")
-            accidents = self.accidents or []
-            out.append(f"  accidents: {len(accidents)}" + "".join(f"\n    {a['time']:.2f} s {a['description']}" for a in accidents))
+            for label, events in (("accidents", self.accidents), ("incidents", self.incidents),
+                                  ("passive contacts", self.passive_contacts)):
+                out.append(f"  {label}: {len(events or [])}"
+                           + "".join(f"\n    {a['time']:.2f} s {a['description']}" for a in events or []))
             out.append(f"  cycle completed: {self.cycle_completed}" + (f" at {self.cycle_time:.1f} s" if self.cycle_time else ""))
             out.append("  safety modes: " + ", ".join(f"{k} {v:.1f} s" for k, v in (self.safety_modes or {}).items()))
         out.append(f"  bag: {self.bag} ({sum(self.recorded.values())} messages on {len(self.recorded)} topics, "
@@ -219,7 +226,9 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
     lost = {t: n - read.recorded.get(t, 0) for t, n in published.items() if read.recorded.get(t, 0) != n}
     verification, report = _verify(bag, plan.checker) if plan.checker is not None else (None, [])
     return RunSummary(**common, recorded=read.recorded, lost=lost, cycle_completed=read.cycle_completed,
-                      accidents=read.accidents, factors=dict(read.factors), cycle_time=read.cycle_time,
+                      accidents=read.of_class(EventClass.ACCIDENT),
+                      incidents=read.of_class(EventClass.INCIDENT), passive_contacts=read.of_class(EventClass.PASSIVE),
+                      factors=dict(read.factors), cycle_time=read.cycle_time,
                       safety_modes=read.safety_modes, hard_stops=read.hard_stops,
                       phase_changes=list(read.phase_changes), verification=verification,
                       stamp_skew=dict(read.stamp_skew)), report
@@ -227,10 +236,10 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
 
 def _monitor(own: dict[str, Any]) -> dict[str, Any]:
     """The monitor's verdicts as the run's summary gives them (empty when it wrote no summary)."""
+    from cobot_safety.verify.check import overall
+
     verdicts = own.get("verdicts", [])
-    order = ("FAIL", "INCONCLUSIVE", "PASS")
-    overall = next((v for v in order if any(x["verdict"] == v for x in verdicts)), PASS) if verdicts else "NONE"
-    return {"verdict": overall, "properties": {v["name"]: v["verdict"] for v in verdicts},
+    return {"verdict": overall(verdicts) if verdicts else "NONE", "properties": {v["name"]: v["verdict"] for v in verdicts},
             "first_violation": {v["name"]: v["first_violation"] for v in verdicts if v["verdict"] == "FAIL"},
             "known_at": dict(own.get("known_at", {})), "messages": own.get("messages", 0)}
 

@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import bisect
 import itertools
-from dataclasses import dataclass, field
+from collections.abc import Iterable
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from cobot_safety.verify.properties import Property
+from cobot_safety.verify.properties import Property, Severity
 from cobot_safety.verify.signals import atoms
 
 DT = 1e-3  # mtl's time step for Next and interval pivots: well below a step of the twin
@@ -38,11 +39,37 @@ class Verdict:
     context: list[dict[str, Any]] = field(default_factory=list)
     obligation: str | None = None  # INCONCLUSIVE: what was still open at the end
     open_since: float | None = None  # INCONCLUSIVE: since when
+    severity: str = Severity.REQUIRED.value  # the property's (properties.Severity)
 
     def to_json(self) -> dict[str, Any]:
-        return {"name": self.name, "factor": self.factor, "verdict": self.verdict,
+        return {"name": self.name, "factor": self.factor, "verdict": self.verdict, "severity": self.severity,
                 "first_violation": self.first_violation, "open_since": self.open_since,
                 "context": self.context, "obligation": self.obligation}
+
+
+ORDER = ("FAIL", "INCONCLUSIVE", "PASS")
+
+
+def with_severity(verdict: Verdict, prop: Property) -> Verdict:
+    """The verdict as every reader gets it: with its property's severity."""
+    return replace(verdict, severity=prop.severity.value)
+
+
+def overall(verdicts: Iterable[Verdict | dict[str, Any]]) -> str:
+    """A bag's (or a stream's) verdict: the worst of its required properties' (a FAIL of an incident
+    property is counted, not failed).  Verdicts come as objects or as their JSON (an older one has no
+    severity: required)."""
+    found = set()
+    for v in verdicts:
+        verdict, severity = (v["verdict"], v.get("severity")) if isinstance(v, dict) else (v.verdict, v.severity)
+        if (severity or Severity.REQUIRED.value) == Severity.REQUIRED.value:
+            found.add(verdict)
+    return next((v for v in ORDER if v in found), "PASS")
+
+
+def incidents(verdicts: Iterable[Verdict]) -> list[Verdict]:
+    """The incident properties that failed."""
+    return [v for v in verdicts if v.severity == Severity.INCIDENT.value and v.verdict == "FAIL"]
 
 
 def _always_body(formula: Any) -> Any | None:

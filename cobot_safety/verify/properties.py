@@ -2,9 +2,12 @@
 
 A file has parameters (numbers that formulas use as ``{name}``), optional
 signals of its own (PRISM expressions over the trace's variables) and the
-properties: a name, the factor it belongs to, a description and the formula
-in the syntax of metric-temporal-logic (``G``, ``F``, ``U``, intervals
+properties: a name, the factor it belongs to, a description, its severity and the
+formula in the syntax of metric-temporal-logic (``G``, ``F``, ``U``, intervals
 ``[a,b]``, ``~``, ``&``, ``|``, ``->``, parentheses around binary operators).
+A property is ``required`` (its FAIL fails the bag) unless its ``severity`` says
+``incident``: then its FAIL is reported and counted, and the bag's verdict does
+not change (an active touch within the mode's limits, ISO/TS 15066).
 Every mistake is reported with the file, the line, the property and what
 mtl or the expression parser said.
 """
@@ -13,6 +16,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +28,13 @@ PARAMETER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 SIGNAL_NAME = re.compile(r"[a-z_][a-z0-9_]*")  # what mtl's grammar reads as an atomic proposition
 
 
+class Severity(str, Enum):
+    """What a property's FAIL means for the bag's verdict."""
+
+    REQUIRED = "required"  # the bag fails
+    INCIDENT = "incident"  # reported and counted; the bag's verdict stays (a campaign's fail_on may fail the test)
+
+
 @dataclass(frozen=True)
 class Property:
     name: str
@@ -32,6 +43,7 @@ class Property:
     text: str  # the formula with the parameters filled in
     formula: Any  # the mtl AST
     line: int | None
+    severity: Severity = Severity.REQUIRED
 
 
 @dataclass(frozen=True)
@@ -84,7 +96,7 @@ def load_properties(path: Path, known_signals: set[str], names: set[str]) -> Pro
     props: list[Property] = []
     seen: set[str] = set()
     for item in doc["properties"].seq("a list of properties"):
-        item.only("name", "factor", "description", "formula")
+        item.only("name", "factor", "description", "severity", "formula")
         name = item["name"].name()
         if name in seen:
             raise item["name"].fail("a property name of its own", repr(name))
@@ -103,7 +115,14 @@ def load_properties(path: Path, known_signals: set[str], names: set[str]) -> Pro
             raise source.fail(f"signals of the trace or of this file in {name}", "unknown signal " + ", ".join(unknown))
         factor = item["factor"].name() if item.has("factor") else None
         description = item["description"].text() if item.has("description") else ""
-        props.append(Property(name, factor, description, text, formula, source.line))
+        severity = Severity.REQUIRED
+        if item.has("severity"):
+            value = item["severity"].text("a severity")
+            if value not in {s.value for s in Severity}:
+                raise item["severity"].fail(f"a severity of {name}: one of {', '.join(s.value for s in Severity)}",
+                                            repr(value))
+            severity = Severity(value)
+        props.append(Property(name, factor, description, text, formula, source.line, severity))
     if not props:
         raise doc["properties"].fail("at least one property", "none")
     return PropertyFile(str(path), parameters, signals, tuple(props))

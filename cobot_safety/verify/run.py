@@ -13,7 +13,7 @@ from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, InterfaceMap, load_interface
 from cobot_safety.model.cell import Cell
 from cobot_safety.node_common import SAFETY_CONTROLLER
-from cobot_safety.verify.check import Verdict, check
+from cobot_safety.verify.check import Verdict, check, incidents, overall, with_severity
 from cobot_safety.verify.properties import PropertyFile, load_properties
 from cobot_safety.verify.signals import HLOC, Signals, atoms, constants, definitions, event_names
 from cobot_safety.verify.trace import BadBag, Trace, read_trace, trace_variables
@@ -61,7 +61,7 @@ class BagResult:
     signals: int
     change_points: int
     seconds: float
-    accidents: list[dict[str, Any]] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)  # the ground truth's (trace.ground_truth_event)
 
     def to_json(self) -> dict[str, Any]:
         return {"bag": self.bag, "verdict": self.verdict, "properties": [v.to_json() for v in self.verdicts],
@@ -89,11 +89,10 @@ def verify(bag: Path, s: VerifyPlan, started: float | None = None) -> BagResult:
     trace, signals = load(bag, s)
     used = {n for p in s.properties.properties for n in atoms(p.formula)}
     data = {n: signals.get(n) for n in used}
-    verdicts = [check(p, data, trace.end) for p in s.properties.properties]
+    verdicts = [with_severity(check(p, data, trace.end), p) for p in s.properties.properties]
     points = sum(len(v) for v in data.values())
-    order = ("FAIL", "INCONCLUSIVE", "PASS")
-    overall = next((v for v in order if any(x.verdict == v for x in verdicts)), "PASS")
-    return BagResult(str(bag), overall, verdicts, len(used), points, time.perf_counter() - started, trace.accidents)
+    return BagResult(str(bag), overall(verdicts), verdicts, len(used), points, time.perf_counter() - started,
+                     trace.events)
 
 
 def _time(t: float) -> str:
@@ -109,8 +108,12 @@ def lines(result: BagResult, title: str | None = None, passes: bool = True) -> l
     out = [f"{title or result.bag}: {result.verdict} ({len(result.verdicts)} properties: {counts['PASS']} pass, "
            f"{counts['FAIL']} fail, {counts['INCONCLUSIVE']} inconclusive; {result.change_points} change points of "
            f"{result.signals} signals; {result.seconds:.2f} s)"]
+    flagged = incidents(result.verdicts)
+    if flagged:
+        out[0] += f"; incident: {', '.join(v.name for v in flagged)} failed, which counts and does not fail the bag"
     for v in result.verdicts:
-        label = f"  {v.verdict:12s} {v.name}" + (f" [{v.factor}]" if v.factor else "")
+        label = (f"  {v.verdict:12s} {v.name}" + (f" [{v.factor}]" if v.factor else "")
+                 + (f" ({v.severity})" if v.severity != "required" else ""))
         if v.verdict == "PASS":
             if passes:
                 out.append(label)

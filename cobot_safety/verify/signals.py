@@ -10,10 +10,13 @@ Every factor f of the risk model gives, from the model itself:
 * ``f_true``: the ground truth RCE_f, with each person's true region as the
   operator's location (true if it holds for anyone).
 
-Besides: ``no_accident``, ``cycle_completed``; for every controlled variable
+Besides: ``no_accident`` (no RC or WS so far), ``no_active_contact`` (no RT so
+far: an incident, see ``cobot_safety.encodings.event_class``), ``cycle_completed``; for every controlled variable
 v ``<v>_requested`` (true for an instant at every new request of the safety
 controller) and ``<v>_complied`` (the device reports what the safety
-controller last asked for); and ``<s>_alive`` for every sensor (it reported
+controller last asked for), ``<v>_held`` (a value the device took up under a
+mitigation is kept until the safety controller asks for another:
+``cobot_safety.verify.held``); and ``<s>_alive`` for every sensor (it reported
 within the liveness bound).  A properties file may add signals of its own, written as
 PRISM expressions over the trace's variables.  All names are in lower case
 (``hrw_detected``, ``notif_leavewrkb_complied``, ``rngdet_alive``): see
@@ -25,9 +28,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
+from cobot_safety.encodings import SafetyMode
 from cobot_safety.model import expr as ex
 from cobot_safety.model.cell import Cell
-from cobot_safety.verify.trace import ACCIDENTS, CYCLE, MICRO, REGION, Trace, requested
+from cobot_safety.model.names import SAFETY_MODE
+from cobot_safety.verify.held import taken
+from cobot_safety.verify.trace import ACCIDENTS, CYCLE, INCIDENTS, MICRO, REGION, Trace, requested
 
 PHASE_SIGNALS = {"inactive": ("inact",), "active": ("act", "mit1", "mit2"), "mitigated": ("mit",),
                  "resuming": ("res",), "mishap": ("mis",)}
@@ -68,12 +74,25 @@ def definitions(cell: Cell, extra: Mapping[str, ex.Expr]) -> dict[str, Definitio
         for suffix, phases in PHASE_SIGNALS.items():
             add(signal_name(f.name, suffix), " | ".join(f"{f.phase}={p}" for p in phases))
     add(signal_name("no", "accident"), f"{ACCIDENTS}=0")
+    add(signal_name("no", "active", "contact"), f"{INCIDENTS}=0")
     add(signal_name("cycle", "completed"), f"{CYCLE}=1")
     for v in cell.risk.interface.controlled:
         add(signal_name(v, "complied"), f"{v}={requested(v)}")
+        add(signal_name(v, "held"), _held(cell, v))
     for name, tree in extra.items():
         add(name, tree, per_person=HLOC in ex.names(tree))
     return out
+
+
+def _held(cell: Cell, v: str) -> str:
+    """A request taken up under a mitigation is kept (cobot_safety.verify.held).  The robot's own
+    protective stop is no departure from a safety mode: a robot may always stop (its watchdog does
+    when the safety controller falls silent)."""
+    text = f"{taken(v)}=0 | {v}={requested(v)}"
+    stop = SafetyMode.STOPPED.name.lower()
+    if v == SAFETY_MODE and stop in cell.risk.safety_modes:
+        text += f" | {v}={stop}"
+    return text
 
 
 def alive_names(cell: Cell) -> dict[str, str]:

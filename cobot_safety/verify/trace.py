@@ -9,8 +9,11 @@ with other topic names is read with that cell's interface file.  Variables:
 * the controller's risk phases (``HCp``, ...), from its RiskState;
 * the safety controller's last request for each controlled variable
   (``req_safmod``, ...), from the command channels;
-* the ground truth: each person's region (``hloc`` per person) and the
-  accidents so far (``accidents``);
+* the ground truth: each person's region (``hloc`` per person), and the
+  accidents, incidents and passive contacts so far (``accidents``, ``incidents``,
+  ``passive_contacts``: ``cobot_safety.encodings.event_class`` says which is which);
+* ``taken_<v>`` per controlled variable, 1 while the device keeps a request it took
+  up under a mitigation (``cobot_safety.verify.held``);
 * ``cycle``, 1 once the process controller reports a completed cycle;
 * the times at which each sensor reported (for its liveness).
 
@@ -30,13 +33,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cobot_safety.encodings import AccidentKind, FactorPhase
+from cobot_safety.encodings import AccidentKind, EventClass, FactorPhase, SafetyMode, event_class
 from cobot_safety.interface.bindings import Binding
 from cobot_safety.interface.topics import Device, InterfaceMap
 from cobot_safety.model.cell import Cell
+from cobot_safety.verify.held import Holds, taken
 
 MICRO = 1e-6  # separates values of one variable within one sim time
-ACCIDENTS = "accidents"  # the accidents so far
+ACCIDENTS = "accidents"  # the accidents so far (RC, WS)
+INCIDENTS = "incidents"  # the incidents so far (RT: an active touch within the mode's limits)
+PASSIVE = "passive_contacts"  # the passive contacts so far (a robot standing still in a stop mode)
+COUNTERS = {EventClass.ACCIDENT: ACCIDENTS, EventClass.INCIDENT: INCIDENTS, EventClass.PASSIVE: PASSIVE}
 CYCLE = "cycle"  # 1 once a cycle completed
 REGION = "hloc"  # a person's true region (the process model's name for the operator's location)
 
@@ -44,6 +51,15 @@ REGION = "hloc"  # a person's true region (the process model's name for the oper
 def requested(var: str) -> str:
     """The trace variable of the safety controller's last request for a controlled variable."""
     return f"req_{var}"
+
+
+def ground_truth_event(t: float, msg: Any) -> dict[str, Any]:
+    """An AccidentEvent logged at ``t`` as every reader reports it: its class (accident, incident, passive)
+    beside its kind, so that a bag recorded before PC existed reads its passive contacts as such."""
+    kind, speed, mode = int(msg.kind), float(msg.relative_speed), int(msg.safety_mode)
+    return {"time": round(t, 3), "kind": AccidentKind(kind).name, "class": event_class(kind, speed, mode).value,
+            "factor": msg.factor, "bodies": list(msg.bodies), "speed": round(speed, 3),
+            "mode": SafetyMode(mode).name.lower(), "description": msg.description}
 
 
 class BadBag(ValueError):
@@ -57,7 +73,7 @@ class Trace:
     values: dict[str, list[tuple[float, int]]]  # variable -> change points (time, value), from time 0
     persons: dict[str, list[tuple[float, int]]]  # person -> true region over time
     sensor_reports: dict[str, list[float]]  # sensor variable -> times it reported
-    accidents: list[dict[str, Any]] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)  # the ground truth's events: ground_truth_event
     topics: dict[str, int] = field(default_factory=dict)  # topic -> messages in the bag
     absent: dict[str, str] = field(default_factory=dict)  # variable -> the topic it comes from, which the bag lacks
     reported: dict[str, float] = field(default_factory=dict)  # variable -> its first message (before: the model's initial value)
@@ -92,7 +108,7 @@ class _Recorder:
 def trace_variables(cell: Cell, bindings: dict[str, Binding]) -> set[str]:
     """The names of every variable a trace can have, for checking a properties file's own signals."""
     return ({*bindings, *(requested(v) for v in cell.risk.interface.controlled), *(f.phase for f in cell.factors),
-             ACCIDENTS, CYCLE, REGION})
+             *(taken(v) for v in cell.risk.interface.controlled), *COUNTERS.values(), CYCLE, REGION})
 
 
 class TraceFeed:
@@ -126,19 +142,24 @@ class TraceFeed:
             topics[k].absolute for k in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS))
         for key in (Device.RISK_STATE, Device.ACCIDENTS, Device.OPERATOR_REGION, Device.PROCESS_STATUS):
             self.expected[topics[key].absolute] = topics[key].type
-        self.source.update({ACCIDENTS: self.accidents_topic, CYCLE: self.process_topic, REGION: self.region_topic})
+        self.source.update({CYCLE: self.process_topic, REGION: self.region_topic})
+        self.source.update({counter: self.accidents_topic for counter in COUNTERS.values()})
         self.sensors = {f.detector.sensor for f in cell.factors}
         self.phase_var = {f.name: f.phase for f in cell.factors}
         # a bag without the controller's risk state at all (no connection) has no phases: refused, not read
         # as "inactive all along", which would pass every mishap property
         self.source.update({phase: self.risk for phase in self.phase_var.values()})
-        self.rec = _Recorder({**{v: initial[v] for v in bindings},
+        controlled = cell.risk.interface.controlled
+        self.holds = Holds(controlled, self.phase_var.values(), {v: requested(v) for v in controlled})
+        self.source.update({var: self.risk for var in self.holds.initial()})  # whether a mitigation is in force
+        self.rec = _Recorder({**{v: initial[v] for v in bindings}, **self.holds.initial(),
                               **{requested(v): initial[v] for v in cell.risk.interface.controlled},
-                              **{p: int(FactorPhase.INACT) for p in self.phase_var.values()}, ACCIDENTS: 0, CYCLE: 0},
+                              **{p: int(FactorPhase.INACT) for p in self.phase_var.values()},
+                              **{counter: 0 for counter in COUNTERS.values()}, CYCLE: 0},
                              keep, listener)
         self.persons: dict[str, _Recorder] = {}
         self.reports: dict[str, list[float]] = {s: [] for s in self.sensors}
-        self.accidents: list[dict[str, Any]] = []
+        self.events: list[dict[str, Any]] = []
         self.person_listener, self.report_listener = person_listener, report_listener
 
     def wrong_type(self, topic: str, msgtype: str) -> str | None:
@@ -158,17 +179,24 @@ class TraceFeed:
                         self.reports[var].append(t)
                     if self.report_listener is not None:
                         self.report_listener(var, t)
+        new_requests = set()
         for var, b in self.command.get(topic, []):
             if getattr(msg, "requester", None) == self.controller and b.command is not None and b.command.selects(msg):
+                before = rec.values[requested(var)][-1][1]
                 rec.set(requested(var), t, b.command.read(msg))
+                if rec.values[requested(var)][-1][1] != before:
+                    new_requests.add(var)
         if topic == self.risk:
             for name, phase in zip(msg.factor_names, msg.phases, strict=True):
                 if name in self.phase_var:
                     rec.set(self.phase_var[name], t, int(phase))
-        elif topic == self.accidents_topic:
-            self.accidents.append({"time": round(t, 3), "kind": AccidentKind(msg.kind).name, "factor": msg.factor,
-                                   "bodies": list(msg.bodies), "description": msg.description})
-            rec.set(ACCIDENTS, t, len(self.accidents))
+        if topic == self.risk or topic in self.status or topic in self.command:
+            self.holds.update(rec, t, new_requests, topic == self.risk)
+        if topic == self.accidents_topic:
+            event = ground_truth_event(t, msg)
+            self.events.append(event)
+            counter = COUNTERS[EventClass(event["class"])]
+            rec.set(counter, t, sum(e["class"] == event["class"] for e in self.events))
         elif topic == self.region_topic:
             person = self.persons.get(msg.body_id)
             if person is None:
@@ -222,4 +250,4 @@ def read_trace(bag: Path, cell: Cell, topics: InterfaceMap, bindings: dict[str, 
     absent = {var: topic for var, topic in feed.source.items() if topic not in counts}
     values = {var: points for var, points in feed.rec.values.items() if var not in absent}
     return Trace(str(bag), end, values, {p: r.values.get(REGION, []) for p, r in feed.persons.items()}, feed.reports,
-                 feed.accidents, dict(counts), absent, feed.rec.reported)
+                 feed.events, dict(counts), absent, feed.rec.reported)

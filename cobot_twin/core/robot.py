@@ -17,7 +17,9 @@ Safety requests act at once.
 
 Contacts with people are checked at every substep, with the people's poses
 interpolated over the step; a contact faster than the mode tolerates is a
-harsh collision (RC), otherwise a touch (RT).  This is the ground truth.
+harsh collision (RC, an accident), a contact with a robot standing still in a
+stop mode is passive (PC), and any other an active touch (RT, an incident):
+``cobot_safety.encodings.contact_kind``.  This is the ground truth.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ from cobot_safety.encodings import (
     SafetyMode,
     WorkpieceAction,
     WorkpiecePlace,
+    contact_kind,
 )
 from cobot_twin.core.config.cell import CellConfig
 from cobot_twin.core.config.safety_modes import SafetyModes
@@ -230,7 +233,7 @@ class RobotTwin:
                 worst = max(hits, key=lambda c: speeds[names.index(c.robot_link)] if c.robot_link in names else 0.0)
                 speed = float(speeds[names.index(worst.robot_link)]) if worst.robot_link in names else 0.0
                 limit = self.modes.modes[s.mode].contact_speed
-                kind = AccidentKind.RC if speed > limit + 1e-6 else AccidentKind.RT
+                kind = contact_kind(speed, limit, s.mode)
                 out.accidents.append(Accident(kind, human, worst.robot_link, worst.human_link, speed,
                                               contact_force(self.modes, speed), s.mode))
             s = self._grip(s, out)  # it reads the scene's tcp; the state takes q at the end

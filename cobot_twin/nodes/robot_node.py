@@ -32,7 +32,13 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from trajectory_msgs.msg import JointTrajectory
 
-from cobot_safety.encodings import Activity, NotificationChannel, SafetyMode
+from cobot_safety.encodings import (
+    AccidentKind,
+    Activity,
+    NotificationChannel,
+    SafetyMode,
+    event_class,
+)
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
 from cobot_safety.qos import DEVICE_QOS, STATUS_QOS
@@ -174,8 +180,7 @@ class RobotNode(NodeCore):
             self.pub["accidents"].publish(fill(
                 AccidentEvent(), stamp, kind=int(a.kind), factor=self.factor_of(a), bodies=[f"{name}/{a.robot_link}", f"{a.human}/{a.human_link}"],
                 relative_speed=float(a.speed), force=float(a.force), safety_mode=int(a.mode),
-                description=f"{a.kind.name}: {name} {a.robot_link} hit {a.human} {a.human_link} at {a.speed:.2f} m/s "
-                            f"in {a.mode.name}"))
+                description=_describe(a, name)))
         self.first = False
 
     def _publish_scaling_and_lamps(self, out: RobotOutputs, stamp: Any) -> None:
@@ -211,6 +216,15 @@ def build_parser() -> argparse.ArgumentParser:
                         help="direct: the cell's robot/* and safety channels (default); ur: the UR driver's topics "
                              "and services (config/ur.yaml), for the ur_adapter")
     return parser
+
+
+def _describe(a: Any, robot: str) -> str:
+    """One line that says the event's class and kind, who touched whom, how fast, in which mode."""
+    what = f"{event_class(a.kind, a.speed, a.mode).value} {a.kind.name}"
+    if a.kind == AccidentKind.PC:
+        return f"{what}: {a.human} {a.human_link} touched {robot} {a.robot_link}, standing still in {a.mode.name}"
+    verb = "hit" if a.kind == AccidentKind.RC else "touched"
+    return f"{what}: {robot} {a.robot_link} {verb} {a.human} {a.human_link} at {a.speed:.2f} m/s in {a.mode.name}"
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -16,7 +16,14 @@ from cobot_msgs.msg import (
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
 
-from cobot_safety.encodings import AccidentKind, Activity, Region, WorkpieceAction, WorkpiecePlace
+from cobot_safety.encodings import (
+    AccidentKind,
+    Activity,
+    EventClass,
+    Region,
+    WorkpieceAction,
+    WorkpiecePlace,
+)
 from cobot_safety.interface.topics import Channel, Device
 from cobot_safety.node_common import SAFETY_CONTROLLER, add_common, fill
 from cobot_safety.qos import DEVICE_QOS
@@ -89,7 +96,7 @@ class WelderNode(NodeCore):
         for human in out.exposures:
             self.accidents.publish(fill(
                 AccidentEvent(), stamp, kind=int(AccidentKind.WS), factor=self.setup.geometry.accident_factors["sparks"],
-                bodies=[f"{name}/sparks", human], description=f"WS: {human} in the spark zone of the active {name}"))
+                bodies=[f"{name}/sparks", human], description=f"{EventClass.ACCIDENT.value} WS: {human} in the spark zone of the active {name}"))
         self.first = False
 
     def summary(self) -> dict[str, Any]:

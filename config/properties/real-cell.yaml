@@ -65,6 +65,15 @@ properties:
   - name: welder_compliance
     description: the welder reports every activity the safety controller requests within the comply bound
     formula: "G(wact_requested -> F[0,{comply}](wact_complied))"
+  - name: mode_held
+    description: a safety mode the robot took up under a mitigation stays in force until the safety controller requests another (its own protective stop excepted)
+    formula: "G(safmod_held)"
+  - name: robot_held
+    description: an activity the robot took up under a mitigation stays until the safety controller requests another
+    formula: "G(ract_held)"
+  - name: welder_held
+    description: an activity the welder took up under a mitigation stays until the safety controller requests another
+    formula: "G(wact_held)"
   - name: notification_compliance
     description: the lamps report every notification the safety controller requests within the comply bound
     formula: "G((notif_requested -> F[0,{comply}](notif_complied)) & (notif_leavewrkb_requested -> F[0,{comply}](notif_leavewrkb_complied)))"

@@ -8,11 +8,18 @@
 #   <f>_inactive, <f>_active (act, mit1, mit2), <f>_mitigated, <f>_resuming, <f>_mishap
 #                  the controller's phase of f
 #   <f>_true       the ground truth of f (a person truly where f arises)
-#   no_accident, cycle_completed
+#   no_accident    no accident so far: RC (a contact faster than the mode tolerates) or WS (sparks on a person)
+#   no_active_contact  no incident so far: RT (an active touch within the mode's limits)
+#   cycle_completed
 #   <v>_requested  true for an instant when the safety controller asks for a new value of v
 #   <v>_complied   the device reports the value of v the safety controller last asked for
+#   <v>_held       a value of v the device took up while a mitigation was in force is still
+#                  reported, until the safety controller asks for another (for safmod, the
+#                  robot's own protective stop is no departure)
 #   <s>_alive      sensor s reported within alive_within
-# and over the signals this file defines.  Signal names are in lower case: mtl
+# and over the signals this file defines.  A property's severity is required (the
+# default: a failure fails the run) or incident (its verdict is reported, and a campaign
+# fails on it only with fail_on: [accident, incident]).  Signal names are in lower case: mtl
 # reads only those as atomic propositions.  {name} stands for a parameter.
 format: cobot-runtime-properties
 version: 1
@@ -93,6 +100,10 @@ properties:
   - name: no_accident
     description: no accident happens (the twin's ground truth, AccidentEvent)
     formula: "G(no_accident)"
+  - name: no_active_contact
+    description: the robot never touches a person while it moves, even within its mode's limits (an incident, RT)
+    severity: incident
+    formula: "G(no_active_contact)"
   - name: mode_compliance
     description: the robot takes up every safety mode the safety controller requests within the comply bound
     formula: "G(safmod_requested -> F[0,{comply}](safmod_complied))"
@@ -102,6 +113,15 @@ properties:
   - name: welder_compliance
     description: the welder takes up every activity the safety controller requests within the comply bound
     formula: "G(wact_requested -> F[0,{comply}](wact_complied))"
+  - name: mode_held
+    description: a safety mode the robot took up under a mitigation stays in force until the safety controller requests another (its own protective stop excepted)
+    formula: "G(safmod_held)"
+  - name: robot_held
+    description: an activity the robot took up under a mitigation stays until the safety controller requests another
+    formula: "G(ract_held)"
+  - name: welder_held
+    description: an activity the welder took up under a mitigation stays until the safety controller requests another
+    formula: "G(wact_held)"
   - name: notification_compliance
     description: the lamps show every notification the safety controller requests within the comply bound
     formula: "G((notif_requested -> F[0,{comply}](notif_complied)) & (notif_leavewrkb_requested -> F[0,{comply}](notif_leavewrkb_complied)))"

@@ -98,7 +98,7 @@ def test_compare_puts_the_controllers_side_by_side(tmp_path, env) -> None:
     # controller the robot welds just as the operator walks up: most vectors have none finish before that
     done, s = campaign("compare", "--tests", 1, "--seed", 26, "--out", tmp_path / "cmp", "--engine", "direct", env=env)
     assert done.returncode == 0, done.stdout + done.stderr[-3000:]
-    assert s is not None and s["ok"] and all(s["checks"].values())
+    assert s is not None and s["ok"] and all(s["findings"].values()) and s["under_test"] == ["default"]
     c = s["controllers"]
     assert c["default"]["accidents"] == 0 and c["none"]["accidents"] > 0
     assert c["default"]["cycle_time"] < c["always-stop"]["cycle_time"]
@@ -116,3 +116,59 @@ def test_bad_input_is_named(tmp_path, env) -> None:
     assert done.returncode == 2 and "expected the campaign it holds (use_case = 'MU')" in done.stderr
     done, _ = campaign("--use-case", "U", "--tests", 0, "--seed", 1, "--out", tmp_path / "d", env=env)
     assert done.returncode == 2 and "--tests: expected at least 1, found 0" in done.stderr
+
+
+def _strict_u(tmp_path: Path) -> Path:
+    """The shipped campaign U with fail_on: [accident, incident] (the same vectors: they do not depend on the file)."""
+    shipped = Path(__file__).resolve().parents[2] / "config" / "campaigns"
+    text = (shipped / "U.yaml").read_text().replace("../scenarios/", f"{shipped.parent / 'scenarios'}/")
+    text = text.replace("situations: shared/", f"situations: {shipped / 'shared'}/")
+    strict = tmp_path / "U-strict.yaml"
+    strict.write_text(text + "fail_on: [accident, incident]\n")
+    return strict
+
+
+def test_an_active_touch_is_an_incident_counted_and_failed_only_where_the_campaign_says_so(tmp_path, env) -> None:
+    """Test 216 of U's 1,000 (seed 1): the robot in pflim touches the operator at 0.23 m/s, under the 0.25 m/s
+    pflim tolerates.  It is an incident: the test passes and the incident rate shows it, unless fail_on says."""
+    args = ("--tests", 1000, "--seed", 1, "--engine", "direct", "--rerun", 216)
+    done, s = campaign("--use-case", "U", "--out", tmp_path / "c", *args, env=env)
+    assert done.returncode == 0 and s is not None, done.stdout + done.stderr[-3000:]
+    assert (s["tests"], s["passed"]) == (1, 1)
+    assert s["fail_on"] == ["accident"]
+    incident = s["events"]["incident"]
+    assert (incident["events"], incident["tests_with"], s["events"]["accident"]["events"]) == (1, 1, 0)
+    assert incident["per_1000_tests"] == 1000.0 and incident["interval_95"][0] > 100
+    result = json.loads((tmp_path / "c" / "tests" / "216" / "result.json").read_text())
+    (touch,) = result["summary"]["incidents"]
+    assert touch["kind"] == "RT" and touch["mode"] == "pflim" and 0.2 < touch["speed"] < 0.25
+    assert result["summary"]["accidents"] == [] and touch["description"].startswith("incident RT: ")
+    no_active_contact = next(p for p in result["verification"]["properties"] if p["name"] == "no_active_contact")
+    assert no_active_contact["verdict"] == "FAIL" and no_active_contact["severity"] == "incident"
+    assert "incidents: 1 in 1 of 1 tests" in done.stdout
+    assert "Accidents, incidents and passive contacts" in Path(s["report"]).read_text()
+
+    done, s = campaign("--use-case", _strict_u(tmp_path), "--out", tmp_path / "strict", *args, env=env)
+    assert done.returncode == 1 and s is not None, done.stdout + done.stderr[-3000:]
+    assert s["passed"] == 0 and [f["property"] for f in s["failed"]] == ["no_active_contact"]
+    assert s["failed"][0]["time"] == pytest.approx(touch["time"], abs=0.01)
+
+
+def test_compare_exits_0_when_the_baseline_happened_to_have_no_accident_and_says_so(tmp_path, env) -> None:
+    # seed 3's first vector: without a controller the operator is never hit (6 tests of seed 3: none was)
+    done, s = campaign("compare", "--tests", 1, "--seed", 3, "--out", tmp_path / "cmp", "--engine", "direct",
+                       "--controllers", "default,none", env=env)
+    assert done.returncode == 0 and s is not None, done.stdout + done.stderr[-3000:]
+    assert s["ok"] and s["failed"] == [] and s["controllers"]["none"]["accidents"] == 0
+    assert s["findings"]["none had an accident in these tests"] is False
+    assert "finding: none had an accident in these tests: no" in done.stdout
+    assert "none had an accident in these tests: no" in Path(s["report"]).read_text()
+
+
+def test_compare_exits_1_when_the_controller_under_test_fails_a_required_property(tmp_path, env) -> None:
+    # the misuse case: the shipped table knows one operator, and the second walks to the welder (as above)
+    done, s = campaign("compare", "--use-case", "MU", "--tests", 1, "--seed", 1, "--out", tmp_path / "cmp",
+                       "--engine", "direct", "--controllers", "default", env=env)
+    assert done.returncode == 1 and s is not None, done.stdout + done.stderr[-3000:]
+    assert not s["ok"] and s["failed"] == ["default"] and s["under_test"] == ["default"]
+    assert "compare: FAIL: default failed a test" in done.stdout

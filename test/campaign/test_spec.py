@@ -39,12 +39,20 @@ def test_the_shipped_campaigns_load(cell) -> None:
     ("vector: {total: 10}\nsituations: []\n", "at least one group"),
     ("vector: {total: 10}\nsituations:\n  - name: g\n", "pairs or values"),
     ("vector: {total: 10, spread: 2}\n" + GOOD_SITUATIONS, "unknown field 'spread'"),
+    ("vector: {total: 10}\nfail_on: [incident]\n" + GOOD_SITUATIONS, "a list that includes accident"),
+    ("vector: {total: 10}\nfail_on: [accident, passive]\n" + GOOD_SITUATIONS, "a passive contact fails nothing"),
+    ("vector: {total: 10}\nfail_on: accident\n" + GOOD_SITUATIONS, "a list of event classes"),
 ])
 def test_every_mistake_is_named(tmp_path, cell, body, says) -> None:
     path = write(tmp_path, body)
     with pytest.raises(ModelError) as err:
         load_campaign(path, cell, WAITS)
     assert says in str(err.value) and str(path) in str(err.value)
+
+
+@pytest.mark.parametrize(("given", "fail_on"), [("", ("accident",)), ("fail_on: [incident, accident]\n", ("accident", "incident"))])
+def test_a_campaign_fails_on_accidents_unless_it_says_incidents_too(tmp_path, cell, given, fail_on) -> None:
+    assert load_campaign(write(tmp_path, "vector: {total: 10}\n" + given + GOOD_SITUATIONS), cell, WAITS).fail_on == fail_on
 
 
 def test_a_missing_scenario_is_named(tmp_path, cell) -> None:

@@ -71,6 +71,6 @@ def test_the_bag_records_the_verdicts_and_the_diagnostics(runs) -> None:
     arrays = [(t, m) for _, t, m in messages(bag, "/diagnostics")]
     assert len(arrays) >= summary["sim_seconds"] - 1  # at least once a second
     last = {s.name: s for s in arrays[-1][1].status}
-    assert len(last) == 22 and last["monitor: no_accident"].level == DiagnosticStatus.ERROR[0]
+    assert len(last) == len(shipped_plan().properties.properties) and last["monitor: no_accident"].level == DiagnosticStatus.ERROR[0]
     assert last["monitor: cycle"].level == DiagnosticStatus.OK[0]
     assert {"state": "FAIL"}.items() <= {kv.key: kv.value for kv in last["monitor: no_accident"].values}.items()

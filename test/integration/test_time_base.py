@@ -41,7 +41,7 @@ def test_the_verifier_gives_the_same_verdicts_and_times(bags) -> None:
     assert lockstep.verdict == "FAIL" and any(v.first_violation for v in lockstep.verdicts)
     assert [v.to_json() for v in live.verdicts] == [v.to_json() for v in lockstep.verdicts]
     assert lines(live, title="bag")[1:] == lines(lockstep, title="bag")[1:]
-    assert live.accidents == lockstep.accidents
+    assert live.events == lockstep.events
 
 
 def test_the_summary_gives_the_same_figures(bags) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 from verify.test_planted_faults import FAULTS
 
+from cobot_safety.encodings import AccidentKind, SafetyMode
 from cobot_safety.monitor.replay import replay
 from cobot_safety.verify.run import verify
 
@@ -48,3 +49,18 @@ def test_an_accident_is_known_at_its_message(story_bag, shipped) -> None:
     status = next(p.status for p in monitor.properties if p.online.prop.name == "no_accident")
     assert status.state == "FAIL" and status.first_violation == pytest.approx(4.0)
     assert status.known_at == pytest.approx(4.0, abs=0.11)  # at the next message after it (sensors: 0.1 s)
+
+
+@pytest.mark.parametrize(("kind", "speed", "mode", "failed"), [
+    (AccidentKind.RT, 0.23, SafetyMode.PFLIM, {"no_active_contact"}),  # an incident: counted, the stream passes
+    (AccidentKind.RC, 0.5, SafetyMode.PFLIM, {"no_accident"}),  # faster than pflim's 0.25 m/s: an accident
+    (AccidentKind.RT, 0.0, SafetyMode.STOPPED, set()),  # a passive contact, as a bag before PC reports one
+])
+def test_each_class_of_contact_is_judged_online_as_offline(kind, speed, mode, failed, story_bag, shipped) -> None:
+    bag = story_bag(accident_at=4.0, accident_kind=kind, accident_speed=speed, accident_mode=mode)
+    _same(bag, shipped)
+    online, monitor = replay(bag, shipped)
+    assert {v.name for v in online.verdicts if v.verdict != "PASS"} == failed
+    assert online.verdict == ("FAIL" if "no_accident" in failed else "PASS")
+    status = next(p.status for p in monitor.properties if p.online.prop.name == "no_active_contact")
+    assert status.state == ("FAIL" if "no_active_contact" in failed else "HOLDING")

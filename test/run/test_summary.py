@@ -15,7 +15,7 @@ IDENTITY = dict(bag="runs/b", seed=1, scenario="U", controller="default", nodes=
 
 def complete(**changes: object) -> RunSummary:
     fields = dict(IDENTITY, recorded={"/clock": 417}, lost={}, cycle_completed=True, accidents=[],
-                  factors={"HC": FactorOutcome(1, 1, 1)}, cycle_time=41.1, safety_modes={"ssmon": 30.0},
+                  incidents=[], passive_contacts=[], factors={"HC": FactorOutcome(1, 1, 1)}, cycle_time=41.1, safety_modes={"ssmon": 30.0},
                   hard_stops=0, phase_changes=[(1.5, "HC", "ACT")], stamp_skew={})
     return RunSummary(**{**fields, **changes})
 
@@ -25,7 +25,8 @@ def test_a_complete_summary_has_the_documented_keys_and_reads_back() -> None:
     data = json.loads(summary.dumps())
     assert sorted(data) == sorted(["bag", "seed", "scenario", "controller", "nodes", "processes", "composed", "ok",
                                    "reason", "sim_seconds", "wall_seconds", "run_wall_seconds", "real_time_factor",
-                                   "dropped", "killed", "recorded", "lost", "cycle_completed", "accidents", "factors",
+                                   "dropped", "killed", "recorded", "lost", "cycle_completed", "accidents", "incidents",
+                                   "passive_contacts", "factors",
                                    "cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification",
                                    "stamp_skew"])
     assert data["factors"] == {"HC": {"activated": 1, "mitigated": 1, "resumed": 1}}
@@ -37,7 +38,7 @@ def test_an_incomplete_bag_leaves_out_what_only_the_bag_gives() -> None:
     summary = RunSummary(**IDENTITY, recorded={}, lost={"bag": "incomplete: the snooper did not finish"},
                          cycle_completed=False)
     data = json.loads(summary.dumps())
-    assert data["factors"] is None and data["accidents"] is None
+    assert data["factors"] is None and data["accidents"] is None and data["incidents"] is None
     assert not {"cycle_time", "safety_modes", "hard_stops", "phase_changes", "verification", "stamp_skew"} & set(data)
     assert RunSummary.from_json(data) == summary and not summary.passed
 

@@ -14,6 +14,7 @@ from cobot_safety.encodings import (
     SafetyMode,
     WorkpieceAction,
     WorkpiecePlace,
+    contact_kind,
 )
 from cobot_twin.core.human import Pose
 from cobot_twin.core.robot import RobotInputs, RobotTwin
@@ -89,6 +90,25 @@ def test_a_person_in_the_way_is_hit_once_per_contact(robot, rng, mode, kind) -> 
     accidents = [a for o in outs for a in o.accidents]
     assert [a.kind for a in accidents] == [kind]
     assert accidents[0].human == "op" and accidents[0].mode == mode
+
+
+@pytest.mark.parametrize(("mode", "kind"), [(SafetyMode.STOPPED, AccidentKind.PC), (SafetyMode.SRMST, AccidentKind.PC),
+                                            (SafetyMode.PFLIM, AccidentKind.RT)])
+def test_a_person_walking_into_a_robot_that_stands_still_is_a_passive_contact_in_a_stop_mode(robot, rng, mode, kind) -> None:
+    """The live kill run: the robot held its protective stop and the operator walked into its wrist at 0.00 m/s."""
+    _, s = arrival(robot, robot.initial(), rng, SafetyMode.NORMAL)
+    s = replace(s, mode=mode, scaling=0.0)
+    found = []
+    for y in (2.0, 1.5, 1.2, 1.0):  # the operator walks up to the robot at the table
+        s, outs = run(robot, s, rng, 3, humans=(("op", tuple(Pose(0.0, y, 0.0).joints())),))
+        found += [a for o in outs for a in o.accidents]
+    assert [(a.kind, a.speed, a.mode) for a in found] == [(kind, 0.0, mode)]
+
+
+@pytest.mark.parametrize(("speed", "kind"), [(0.23, AccidentKind.RT), (0.5, AccidentKind.RC)])
+def test_pflim_tolerates_a_touch_under_its_contact_speed_and_no_faster(modes, speed, kind) -> None:
+    """The 1,000-test run's test 216 (0.23 m/s in pflim) is a touch, an incident; at 0.5 m/s it is an accident."""
+    assert contact_kind(speed, modes.modes[SafetyMode.PFLIM].contact_speed, SafetyMode.PFLIM) is kind
 
 
 def test_a_request_with_a_motion_takes_effect_with_the_arrival(robot, rng) -> None:

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from cobot_safety.config.location import config_dir
-from cobot_safety.encodings import AccidentKind, FactorPhase, Region
+from cobot_safety.encodings import AccidentKind, FactorPhase, Region, SafetyMode
 from cobot_safety.interface.bindings import bind
 from cobot_safety.interface.topics import Device, load_interface
 from cobot_safety.model.cell import load_cell
@@ -36,11 +36,16 @@ class Story:
     mitigate_at: float | None = 5.1  # None: never mitigated (and never resumed)
     resume_at: float | None = 5.2  # None: never inactive again
     mishap_at: float | None = None  # HRW passes through its mishap phase here
-    accident_at: float | None = None
+    accident_at: float | None = None  # the twin reports a contact here: by default a harsh collision (an accident)
+    accident_kind: AccidentKind = AccidentKind.RC
+    accident_speed: float = 0.8  # m/s at the contact
+    accident_mode: SafetyMode = SafetyMode.NORMAL
     mode_complies: bool = True  # the robot takes up the requested safety mode
     lamp_complies: bool = True  # the workbench lamp shows what is asked
     light_barrier_until: float | None = None  # the light barrier stops reporting after this
     stop_at: float | None = None  # the safety controller asks for the protective stop here
+    robot_idle: bool = False  # the mitigation also asks the robot to idle, and the robot does
+    robot_works_at: float | None = None  # the robot reports working again here (with robot_idle: a departure)
     cycle_at: float | None = 8.0
     end: float = 8.5
     skip_topics: set[str] = field(default_factory=set)  # interface keys left out of the bag
@@ -132,6 +137,11 @@ def events(story: Story, interface: Path | None = None) -> _Events:
             ev.status(story.detect_at + 0.1, "safmod", "srmst")
         if story.lamp_complies:
             ev.status(story.detect_at + 0.1, "notif_leaveWrkb", 1)
+        if story.robot_idle:
+            ev.request(story.detect_at, "ract", "idle")
+            ev.status(story.detect_at + 0.1, "ract", "idle")
+    if story.robot_works_at is not None:
+        ev.status(story.robot_works_at, "ract", "exchWrkp")
     if story.mishap_at is not None:
         ev.phases(story.mishap_at, FactorPhase.MIS)
     if story.detect_at is not None and story.mitigate_at is not None:
@@ -146,8 +156,9 @@ def events(story: Story, interface: Path | None = None) -> _Events:
         ev.request(story.stop_at, "safmod", "stopped")
         ev.status(story.stop_at + 0.1, "safmod", "stopped")
     if story.accident_at is not None:
-        ev.add(story.accident_at, Device.ACCIDENTS, kind=int(AccidentKind.RT), factor="HRW",
-               bodies=["robot", "operator"], description="planted")
+        ev.add(story.accident_at, Device.ACCIDENTS, kind=int(story.accident_kind), factor="HRW",
+               bodies=["robot", "operator"], relative_speed=story.accident_speed,
+               safety_mode=int(story.accident_mode), description="planted")
     ev.add(0.0, Device.PROCESS_STATUS, action="start")
     if story.cycle_at is not None:
         ev.add(story.cycle_at, Device.PROCESS_STATUS, action="done", cycles_completed=1, cycle_completed=True)
