@@ -5,6 +5,12 @@ casts, the light barrier's beams, the welder's spark zone, the snapshots)
 builds its own Scene from config/cell.yaml and poses it from what it hears on
 topics: no node reads another node's memory.  The cores use only the few
 methods below.
+
+A closed Scene's pybullet connection is not disconnected but emptied
+(``resetSimulation``: a new, empty dynamics world) and kept for the next Scene of
+the process: a campaign's warm worker builds four scenes a test, and a DIRECT
+connect and disconnect cost several times more than the reset.  Nothing of the
+old world survives the reset, so a scene on a kept connection is a fresh one.
 """
 
 from __future__ import annotations
@@ -33,13 +39,17 @@ class Rays:
     batches: tuple[tuple[list[list[float]], list[list[float]]], ...]  # (starts, ends) per rayTestBatch call
 
 
+_IDLE_CLIENTS: list[int] = []  # emptied DIRECT connections of closed scenes, for the next ones
+
+
 class Scene:
     def __init__(self, cell: CellConfig, robot: bool = True) -> None:
         self.cell = cell
-        self.client = pb.connect(pb.DIRECT)
+        self.client = _IDLE_CLIENTS.pop() if _IDLE_CLIENTS else pb.connect(pb.DIRECT)
         # what each joint was last reset to, per body: a reset to the value a joint already has
         # leaves the world as it is (no stepping: nothing else moves a joint), so it is skipped
         self._joint_values: dict[int, dict[int, float]] = {}
+        self._poses: dict[int, int] = {}  # movable body (robot, people) -> how often it was posed (RayCache)
         self.version = 0  # counts the changes of the world's poses: equal versions, equal world
         self._memo: dict[tuple, Any] = {}  # queries' answers in the world of version _memo_version
         self._memo_version = 0
@@ -94,6 +104,7 @@ class Scene:
                                     physicsClientId=self.client)
         last.update(changed)
         self.version += 1
+        self._poses[body] = self._poses.get(body, 0) + 1
 
     def _remembered(self, key: tuple, ask: Callable[[], Any]) -> Any:
         """A query's answer, asked of pybullet once per pose of the world (it is deterministic)."""
@@ -137,6 +148,7 @@ class Scene:
                 links[j] = info[12].decode()
             self.humans[human_id], self._human_joints[human_id], self._human_links[human_id] = body, joints, links
             self.version += 1
+            self._poses[body] = self._poses.get(body, 0) + 1
         body, joints = self.humans[human_id], self._human_joints[human_id]
         known = [(joints[n], float(v)) for n, v in zip(names, positions, strict=True) if n in joints]
         self._reset_joints(body, [j for j, _ in known], [v for _, v in known])
@@ -171,6 +183,15 @@ class Scene:
             pb.removeBody(body, physicsClientId=self.client)
 
     # ------------------------------------------------------------ sensing
+    def pose_counts(self) -> dict[int, int]:
+        """Movable body -> how often it was posed (or made): a body whose count is unchanged has not moved."""
+        return dict(self._poses)
+
+    def link_boxes(self, body: int) -> np.ndarray:
+        """The world-space bounding boxes of a body's base and links as posed now, shape (links, 2, 3)."""
+        links = range(-1, pb.getNumJoints(body, physicsClientId=self.client))
+        return np.array([pb.getAABB(body, link, physicsClientId=self.client) for link in links], dtype=float)
+
     @staticmethod
     def rays(starts: np.ndarray, ends: np.ndarray) -> Rays:
         """Rays in pybullet's batches, built once for the many casts of one sensor."""
@@ -187,8 +208,10 @@ class Scene:
         return fractions, bodies
 
     def close(self) -> None:
+        """The world goes; its emptied connection is kept for the process's next Scene."""
         if self.client >= 0:
-            pb.disconnect(physicsClientId=self.client)
+            pb.resetSimulation(physicsClientId=self.client)
+            _IDLE_CLIENTS.append(self.client)
             self.client = -1
 
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cobot_twin.core.config.cell import CellConfig
+from cobot_twin.core.ray_cache import RayCache
 from cobot_twin.core.scene import Scene
 
 
@@ -39,15 +40,11 @@ class LaserScanner:
         self.origin = np.array(laser.position)
         self.starts = np.tile(self.origin, (laser.rays, 1))
         self.ends = self.origin + laser.range_max * np.stack([np.cos(world), np.sin(world), np.zeros(laser.rays)], axis=1)
-        self._rays = scene.rays(self.starts, self.ends)
-        self._seen: tuple[int, np.ndarray] | None = None  # (scene version, fractions) of the last cast
+        self._rays = RayCache(scene, self.starts, self.ends)  # cast again only where a body moved
 
     def scan(self, dt: float, rng: np.random.Generator) -> Scan:
         laser = self.cell.laser
-        if self._seen is None or self._seen[0] != self.scene.version:
-            # a world posed as at the last cast gives the same hits (pybullet is deterministic)
-            self._seen = (self.scene.version, self.scene.ray_cast(self._rays)[0])
-        fractions = self._seen[1]
+        fractions = self._rays.fractions()
         ranges = fractions * laser.range_max
         if laser.noise_sd > 0:
             ranges = ranges + rng.normal(0.0, laser.noise_sd, len(ranges))
@@ -68,12 +65,8 @@ class LightBarrier:
         (ex, ey), (rx, ry) = cell.barrier_emitter, cell.barrier_receiver
         self.starts = np.array([[ex, ey, z] for z in cell.barrier_heights])
         self.ends = np.array([[rx, ry, z] for z in cell.barrier_heights])
-        self._rays = scene.rays(self.starts, self.ends)
-        self._seen: tuple[int, BeamState] | None = None  # (scene version, beams) of the last cast
+        self._rays = RayCache(scene, self.starts, self.ends)
 
     def beams(self) -> BeamState:
         """A beam is broken by anything between emitter and receiver."""
-        if self._seen is None or self._seen[0] != self.scene.version:
-            fractions, _bodies = self.scene.ray_cast(self._rays)
-            self._seen = (self.scene.version, BeamState(int(np.sum(fractions < 1.0)), len(self.starts)))
-        return self._seen[1]
+        return BeamState(int(np.sum(self._rays.fractions() < 1.0)), len(self.starts))
