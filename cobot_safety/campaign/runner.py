@@ -122,7 +122,7 @@ def run_one(job: TestJob, cell: Cell) -> dict[str, Any]:
         result["teardown_hangs"] = list(summary.teardown_hangs)  # reported, not a failure
         result["verification"] = verification
         result["seconds"].update(run=summary.run_wall_seconds, verify=verification.get("seconds"))
-        trace = trace_of(folder / "bag")
+        trace = summary.trace if summary.trace is not None else trace_of(folder / "bag")
         result["shown"] = {combo_key(c): sorted(list(v) for v in shown(trace, c)) for c in job.combos}
         result["timeline"] = timeline(trace, cell)
         (folder / TIMELINE).write_bytes(png(result["timeline"], cell, timeline_label(job.vector.index)))

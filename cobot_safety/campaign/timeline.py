@@ -1,10 +1,13 @@
 """A test's timeline as a small PNG: factor phases, the safety mode, and where each person was.
 
-matplotlib draws it headless (Agg), in the worker right after the test (so a
-campaign's report does not draw a thousand of them one after the other: it
-reads them); a vertical line marks each of the twin's events, coloured by its
-class (EVENT_COLOURS); the report embeds it, so the report stays one file.  The layout is
-fixed: matplotlib's tight_layout took half of the drawing's time.
+Drawn with Pillow, in the worker right after the test (so a campaign's report
+does not draw a thousand of them one after the other: it reads them); the
+report embeds it, so the report stays one file.  Three panels share the time
+axis: each factor's phase, the safety mode, each person's region, every value
+on a row named after it.  A vertical line marks each of the twin's events,
+coloured by its class (EVENT_COLOURS).  matplotlib drew the same picture in
+0.14 s a test, most of it laying out tick labels: a tenth of a direct test;
+Pillow draws it in a few milliseconds.
 """
 
 from __future__ import annotations
@@ -18,13 +21,11 @@ from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
 
 # the line drawn at each of the twin's events, by class: an accident red, an incident orange, a passive contact grey
-EVENT_COLOURS = {EventClass.ACCIDENT.value: "red", EventClass.INCIDENT.value: "darkorange", EventClass.PASSIVE.value: "grey"}
-
-
-def _steps(points: Sequence[Sequence[float]], end: float) -> tuple[list[float], list[float]]:
-    xs = [float(t) for t, _ in points] + [end]
-    ys = [float(v) for _, v in points] + [float(points[-1][1])]
-    return xs, ys
+EVENT_COLOURS = {EventClass.ACCIDENT.value: (220, 0, 0), EventClass.INCIDENT.value: (255, 140, 0),
+                 EventClass.PASSIVE.value: (128, 128, 128)}
+LINES = ((31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75))  # one a series
+SIZE = (640, 288)  # pixels
+LEFT, RIGHT, TOP, BOTTOM, GAP = 78, 6, 16, 22, 6  # margins around the three panels
 
 
 def timeline_label(test: int) -> str:
@@ -32,48 +33,74 @@ def timeline_label(test: int) -> str:
     return f"test {test}"
 
 
+def _font(size: int) -> Any:
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size)
+
+
 def png(timeline: dict[str, Any], cell: Cell, title: str) -> bytes:
     """The timeline plot as PNG bytes."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from PIL import Image, ImageDraw
 
     names = cell.variable_values()
     end = float(timeline["end"]) or 1.0
     values = timeline["values"]
-    fig, axes = plt.subplots(3, 1, figsize=(8.0, 3.6), sharex=True, dpi=80)
+    image = Image.new("RGB", SIZE, "white")
+    draw = ImageDraw.Draw(image)
+    small = _font(9)
     phases = [f.phase for f in cell.factors if f.phase in values]
-    for phase in phases:
-        xs, ys = _steps(values[phase], end)
-        axes[0].step(xs, ys, where="post", label=phase, linewidth=1.2)
-    axes[0].set_yticks(range(len(names[phases[0]])) if phases else [])
-    axes[0].set_yticklabels(names[phases[0]] if phases else [], fontsize=6)
-    axes[0].legend(fontsize=6, loc="upper right", ncol=len(phases))
-    if SAFETY_MODE in values:
-        xs, ys = _steps(values[SAFETY_MODE], end)
-        axes[1].step(xs, ys, where="post", color="black", linewidth=1.2)
-        axes[1].set_yticks(range(len(names[SAFETY_MODE])))
-        axes[1].set_yticklabels(names[SAFETY_MODE], fontsize=6)
-    for person, line in sorted(timeline["persons"].items()):
-        if line:
-            xs, ys = _steps(line, end)
-            axes[2].step(xs, ys, where="post", label=person, linewidth=1.2)
-    axes[2].set_yticks(range(len(names["hloc"])))
-    axes[2].set_yticklabels(names["hloc"], fontsize=6)
-    axes[2].legend(fontsize=6, loc="upper right")
-    # a timeline kept before the classes were told apart lists its events as accidents
-    for event in timeline.get("events", timeline.get("accidents", [])):
-        colour = EVENT_COLOURS.get(event.get("class", EventClass.ACCIDENT.value), "red")
-        for ax in axes:
-            ax.axvline(float(event["time"]), color=colour, linewidth=0.8)
-    axes[2].set_xlabel("sim time [s]", fontsize=7)
-    axes[0].set_title(title, fontsize=8)
-    for ax in axes:
-        ax.tick_params(labelsize=6)
-        ax.set_xlim(0, end)
-    fig.subplots_adjust(left=0.11, right=0.99, top=0.93, bottom=0.11, hspace=0.12)
+    persons = {p: line for p, line in sorted(timeline["persons"].items()) if line}
+    panels = [(names[phases[0]] if phases else [], [(p, values[p]) for p in phases]),
+              (names[SAFETY_MODE], [(SAFETY_MODE, values[SAFETY_MODE])] if SAFETY_MODE in values else []),
+              (names["hloc"], list(persons.items()))]
+    width = SIZE[0] - LEFT - RIGHT
+    height = (SIZE[1] - TOP - BOTTOM - 2 * GAP) / 3
+
+    def x(t: float) -> float:
+        return LEFT + width * min(max(t, 0.0), end) / end
+
+    for k, (rows, series) in enumerate(panels):
+        top = TOP + k * (height + GAP)
+        box = (LEFT, top, LEFT + width, top + height)
+        draw.rectangle(box, outline=(0, 0, 0))
+        count = max(len(rows), 1)
+
+        def y(v: float, top: float = top, count: int = count) -> float:
+            return top + height - (v + 0.5) * height / count
+
+        for i, row in enumerate(rows):
+            draw.line((LEFT, y(i), LEFT + width, y(i)), fill=(235, 235, 235))
+            draw.text((LEFT - 4, y(i)), str(row), fill=(0, 0, 0), font=small, anchor="rm")
+        legend = LEFT + width - 4
+        for j, (label, points) in enumerate(reversed(series)):
+            colour = (0, 0, 0) if label == SAFETY_MODE else LINES[(len(series) - 1 - j) % len(LINES)]
+            _step(draw, [(x(float(t)), y(float(v))) for t, v in points], x(end), colour)
+            if label != SAFETY_MODE:
+                draw.text((legend, top + 2), str(label), fill=colour, font=small, anchor="ra")
+                legend -= draw.textlength(str(label), font=small) + 8
+    for event in timeline.get("events", timeline.get("accidents", [])):  # a timeline kept before the classes
+        colour = EVENT_COLOURS.get(event.get("class", EventClass.ACCIDENT.value), EVENT_COLOURS["accident"])
+        at = x(float(event["time"]))
+        draw.line((at, TOP, at, SIZE[1] - BOTTOM), fill=colour, width=1)
+    axis = SIZE[1] - BOTTOM
+    tick = 10.0 if end > 20 else 5.0 if end > 5 else 1.0
+    for i in range(int(end / tick) + 1):
+        draw.line((x(i * tick), axis, x(i * tick), axis + 3), fill=(0, 0, 0))
+        draw.text((x(i * tick), axis + 4), f"{i * tick:g}", fill=(0, 0, 0), font=small, anchor="ma")
+    draw.text((LEFT + width, SIZE[1] - 1), "sim time [s]", fill=(0, 0, 0), font=small, anchor="rd")
+    draw.text((LEFT + width / 2, 2), title, fill=(0, 0, 0), font=_font(11), anchor="ma")
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
+    image.save(buffer, format="PNG")
     return buffer.getvalue()
+
+
+def _step(draw: Any, points: Sequence[tuple[float, float]], right: float, colour: tuple[int, int, int]) -> None:
+    """A step line through the change points, held to the right edge."""
+    if not points:
+        return
+    path = [points[0]]
+    for px, py in points[1:]:
+        path += [(px, path[-1][1]), (px, py)]
+    path.append((right, path[-1][1]))
+    draw.line(path, fill=colour, width=2)

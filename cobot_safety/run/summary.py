@@ -88,6 +88,9 @@ class RunSummary:
     stamp_skew: dict[str, StampSkew] | None = None  # topic -> its messages stamped off their log time
     teardown_hangs: list[str] = field(default_factory=list)  # nodes that hung in teardown after a complete run
     monitor: dict[str, Any] | None = None  # with --monitor: its final verdicts and when each FAIL was known
+    # the verifier's reading of the bag (verify.trace.Trace), for a caller in this process; never in the JSON:
+    # a campaign's worker takes its coverage and timeline from it instead of reading the bag once more
+    trace: Any = field(default=None, repr=False, compare=False)
 
     @property
     def bag_read(self) -> bool:
@@ -224,14 +227,14 @@ def summarise(plan: RunPlan, nodes: list[Node], summaries: Path, outcome: RunOut
     read = read_bag(bag, plan.topics, plan.stamp_skew_limit)
     published = snooper.get("published", {})
     lost = {t: n - read.recorded.get(t, 0) for t, n in published.items() if read.recorded.get(t, 0) != n}
-    verification, report = _verify(bag, plan.checker) if plan.checker is not None else (None, [])
+    verification, report, trace = _verify(bag, plan.checker) if plan.checker is not None else (None, [], None)
     return RunSummary(**common, recorded=read.recorded, lost=lost, cycle_completed=read.cycle_completed,
                       accidents=read.of_class(EventClass.ACCIDENT),
                       incidents=read.of_class(EventClass.INCIDENT), passive_contacts=read.of_class(EventClass.PASSIVE),
                       factors=dict(read.factors), cycle_time=read.cycle_time,
                       safety_modes=read.safety_modes, hard_stops=read.hard_stops,
                       phase_changes=list(read.phase_changes), verification=verification,
-                      stamp_skew=dict(read.stamp_skew)), report
+                      stamp_skew=dict(read.stamp_skew), trace=trace), report
 
 
 def _monitor(own: dict[str, Any]) -> dict[str, Any]:
@@ -250,13 +253,13 @@ def _deaths(outcome: RunOutcome, clock: dict[str, Any]) -> dict[str, Death]:
     return {name: Death(how, left_at.get(name)) for name, how in outcome.died.items()}
 
 
-def _verify(bag: Path, checker: VerifyPlan) -> tuple[dict[str, Any], list[str]]:
-    """The verdicts on the bag just recorded, and their report (the properties that did not pass)."""
+def _verify(bag: Path, checker: VerifyPlan) -> tuple[dict[str, Any], list[str], Any]:
+    """The verdicts on the bag just recorded, their report (the properties that did not pass), and the trace read."""
     from cobot_safety.verify.run import lines, verify
     from cobot_safety.verify.trace import BadBag
 
     try:
         result = verify(bag, checker)
     except BadBag as exc:
-        return {"verdict": "BAD INPUT", "error": str(exc)}, [f"verification: error: {exc}"]
-    return result.to_json(), lines(result, title="verification", passes=False)
+        return {"verdict": "BAD INPUT", "error": str(exc)}, [f"verification: error: {exc}"], None
+    return result.to_json(), lines(result, title="verification", passes=False), result.trace

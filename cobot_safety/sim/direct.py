@@ -26,7 +26,6 @@ from typing import Any
 from builtin_interfaces.msg import Time as TimeMsg
 from rclpy.logging import get_logger
 from rclpy.qos import QoSProfile
-from rclpy.serialization import deserialize_message
 
 from cobot_safety.sim.core import Inbox, NodeCore, StepInfo
 from cobot_safety.sim.crash import CrashGuard
@@ -87,7 +86,7 @@ class DirectHost(CrashGuard):
         name = self.bus.resolve(topic, self.name)
 
         def arrived(data: bytes) -> None:
-            self._buffers.setdefault(name, []).append(data if raw else deserialize_message(data, msg_type))
+            self._buffers.setdefault(name, []).append(data if raw else self.bus.decode(data, msg_type))
             self._gate.arrived(name)
 
         self.bus.subscribe(BusSubscription(self.name, name, arrived))

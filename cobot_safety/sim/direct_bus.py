@@ -10,6 +10,12 @@ them, in the order the subscriptions were made.  The bus is also the run's
 ROS graph: which topics exist, with which types, who publishes them; nothing
 outside the process exists.
 
+A delivered message is deserialised once (``decode``) and the one object goes
+to every subscriber that takes it deserialised: where DDS gives each its own
+copy, the cores share it, so a core must never change a message it received
+(none does: every core builds what it publishes afresh).  Deserialising per
+subscriber was a tenth of a direct test.
+
 Topic names are resolved as rclpy resolves them for a node in the root
 namespace: a relative name gets a leading slash, ``~/x`` is the node's own,
 and the run's ``--remap FROM:=TO`` rules apply to the resolved name (the first
@@ -23,7 +29,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from rclpy.qos import QoSProfile
-from rclpy.serialization import serialize_message
+from rclpy.serialization import deserialize_message, serialize_message
 
 from cobot_safety.sim.host_base import type_name
 from cobot_safety.sim.wire import PAYLOAD_QOS
@@ -104,6 +110,8 @@ class MemoryBus:
         self._publishers: dict[str, list[MemoryEndpoint]] = {}
         self._in_flight: list[tuple[str, bytes]] = []
         self.delivered = 0
+        self._decoded_for: bytes | None = None  # the payload whose messages _decoded holds
+        self._decoded: dict[Any, Any] = {}
 
     # ------------------------------------------------------------ the graph
     def resolve(self, topic: str, node: str) -> str:
@@ -140,6 +148,15 @@ class MemoryBus:
     def send(self, topic: str, data: bytes) -> None:
         self._in_flight.append((topic, data))
 
+    def decode(self, data: bytes, msg_type: Any) -> Any:
+        """The message of a payload being delivered, deserialised once for all its subscribers."""
+        if self._decoded_for is not data:
+            self._decoded_for, self._decoded = data, {}
+        msg = self._decoded.get(msg_type)
+        if msg is None:
+            msg = self._decoded[msg_type] = deserialize_message(data, msg_type)
+        return msg
+
     def in_flight(self) -> int:
         return len(self._in_flight)
 
@@ -150,3 +167,4 @@ class MemoryBus:
             for subscription in self._subscriptions.get(topic, ()):
                 subscription.arrived(data)
         self.delivered += len(flight)
+        self._decoded_for, self._decoded = None, {}

@@ -184,4 +184,6 @@ def stopped_cleanly(summary: Path) -> bool:
 
 
 def write_summary(path: Path, data: dict[str, Any]) -> None:
-    write_atomic(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    """One line of JSON: an indented dump takes json's pure-Python encoder, 10 to 20 times slower on the
+    hosts' step timelines, and a campaign writes ten of these a test (``python -m json.tool`` shows one)."""
+    write_atomic(path, json.dumps(data, sort_keys=True) + "\n")

@@ -18,8 +18,12 @@ weld is done).  ``taken_<v>`` is 1 while a binding request has been taken up
 factor in act, mit1, mit2 or mit); a new request of v, or the end of every
 mitigation, sets it to 0.
 
-A request that is not yet taken up binds nothing here: the compliance
-properties judge it.
+A device may report, within STEP_WINDOW after a request, a value it took
+before it heard the request (the welder starts the process controller's weld
+in the step in which the safety controller asks it to idle): that is not a
+departure, and the request is taken up with the device's next report of the
+value asked for.  A request that is not yet taken up binds nothing here: the
+compliance properties judge it.
 """
 
 from __future__ import annotations
@@ -51,6 +55,7 @@ class _Request:
     at: float = 0.0
     binding: bool | None = False  # None: not yet known (a risk state within STEP_WINDOW may tell)
     reached: bool = False  # the device reported the value asked for since the request
+    already: bool = False  # it had the value when asked: taken up once STEP_WINDOW passes without another report
 
 
 class Holds:
@@ -67,14 +72,17 @@ class Holds:
     def initial(self) -> dict[str, int]:
         return {taken(v): 0 for v in self.controlled}
 
-    def update(self, rec: _Values, t: float, new_requests: set[str], risk_state: bool) -> None:
-        """After one message at ``t``: ``new_requests`` are the variables whose request it changed;
-        ``risk_state`` says whether it was the controller's risk state (its phases are in ``rec``)."""
+    def update(self, rec: _Values, t: float, new_requests: set[str], risk_state: bool,
+               reported: frozenset[str] = frozenset()) -> None:
+        """After one message at ``t``: ``new_requests`` are the variables whose request it changed,
+        ``reported`` those whose device status it was; ``risk_state`` says whether it was the
+        controller's risk state (its phases are in ``rec``)."""
         def now(var: str) -> int:
             return rec.values[var][-1][1]
 
         for v in new_requests:
-            self.requests[v] = _Request(t, True if t - self.last_entry <= STEP_WINDOW else None)
+            self.requests[v] = _Request(t, True if t - self.last_entry <= STEP_WINDOW else None,
+                                        already=now(v) == now(self.requested[v]))
         phases = {p: now(p) for p in self.phases}
         if risk_state:
             if any(phases[p] != self.last_phases[p] and phases[p] in ENTERING for p in self.phases):
@@ -88,7 +96,15 @@ class Holds:
                 request.binding = False  # no mitigation began with it: a resumption's request, or a stop's
         in_force = any(v in MITIGATING for v in phases.values())
         for v, request in self.requests.items():
-            request.reached = request.reached or now(v) == now(self.requested[v])
+            at_value = now(v) == now(self.requested[v])
+            if t - request.at <= STEP_WINDOW:
+                # the device may not have heard the request yet: a report of another value is its state before
+                if v in reported and not at_value:
+                    request.already = False
+                elif v in reported:
+                    request.reached = True
+            else:
+                request.reached = request.reached or at_value or request.already
             if not in_force and request.binding is not None:
                 request.binding = False  # every mitigation ended: what it asked for binds no longer
             value = int(bool(request.binding) and request.reached and in_force)

@@ -62,6 +62,7 @@ class BagResult:
     change_points: int
     seconds: float
     events: list[dict[str, Any]] = field(default_factory=list)  # the ground truth's (trace.ground_truth_event)
+    trace: Trace | None = field(default=None, repr=False, compare=False)  # what was read: for a caller in this process
 
     def to_json(self) -> dict[str, Any]:
         return {"bag": self.bag, "verdict": self.verdict, "properties": [v.to_json() for v in self.verdicts],
@@ -92,7 +93,7 @@ def verify(bag: Path, s: VerifyPlan, started: float | None = None) -> BagResult:
     verdicts = [with_severity(check(p, data, trace.end), p) for p in s.properties.properties]
     points = sum(len(v) for v in data.values())
     return BagResult(str(bag), overall(verdicts), verdicts, len(used), points, time.perf_counter() - started,
-                     trace.events)
+                     trace.events, trace)
 
 
 def _time(t: float) -> str:

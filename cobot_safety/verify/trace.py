@@ -171,9 +171,11 @@ class TraceFeed:
     def message(self, topic: str, t: float, msg: Any) -> None:
         """Apply one message of a wanted topic, logged at ``t`` (seconds from the bag's start)."""
         rec = self.rec
+        reported = set()
         for var, b in self.status.get(topic, []):
             if b.status.selects(msg):
                 rec.set(var, t, b.status.read(msg))
+                reported.add(var)
                 if var in self.sensors:
                     if self.keep:
                         self.reports[var].append(t)
@@ -191,7 +193,7 @@ class TraceFeed:
                 if name in self.phase_var:
                     rec.set(self.phase_var[name], t, int(phase))
         if topic == self.risk or topic in self.status or topic in self.command:
-            self.holds.update(rec, t, new_requests, topic == self.risk)
+            self.holds.update(rec, t, new_requests, topic == self.risk, frozenset(reported))
         if topic == self.accidents_topic:
             event = ground_truth_event(t, msg)
             self.events.append(event)
