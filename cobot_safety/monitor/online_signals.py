@@ -22,6 +22,7 @@ from cobot_safety.verify.signals import (
     alive_names,
     constants,
     definitions,
+    judged_from_first_report,
     request_names,
 )
 from cobot_safety.verify.trace import TraceFeed, trace_variables
@@ -90,7 +91,9 @@ class OnlineSignals:
                 self.readers.setdefault(var, []).append(name)
         self.recent: dict[str, list[tuple[float, int]]] = {v: [(0.0, vals[-1][1])] for v, vals in self.feed.rec.values.items()}
         self.persons: dict[str, list[tuple[float, int]]] = {}  # person -> recent regions
-        self.last_report = {s: 0.0 for s in self.alive.values()}
+        # a watched node judged from its first report has none yet (None); a sensor has the bound from 0
+        self.last_report: dict[str, float | None] = {
+            s: None if judged_from_first_report(s) else 0.0 for s in self.alive.values()}
         self.lines: dict[str, AtomLine] = {}
         for name in self.defs:
             self.lines[name] = AtomLine(self._value(name, 0.0))
@@ -172,7 +175,7 @@ class OnlineSignals:
         """The stream reached ``now``: a sensor silent for longer than the bound is not alive from its bound on."""
         for name, sensor in self.alive.items():
             last = self.last_report[sensor]
-            if self.lines[name].value() and now - last > self.alive_within + 1e-9:
+            if last is not None and self.lines[name].value() and now - last > self.alive_within + 1e-9:
                 self._rewrite(name, [(last + self.alive_within, False)])
 
     def settle(self, now: float) -> dict[str, list[Point]]:

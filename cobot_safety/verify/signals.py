@@ -17,7 +17,8 @@ controller) and ``<v>_complied`` (the device reports what the safety
 controller last asked for), ``<v>_held`` (a value the device took up under a
 mitigation is kept until the safety controller asks for another:
 ``cobot_safety.verify.held``); and ``<s>_alive`` for every sensor (it reported
-within the liveness bound).  A properties file may add signals of its own, written as
+within the liveness bound) and ``controller_alive`` (the safety controller's
+risk state was heard within the bound, from its first on).  A properties file may add signals of its own, written as
 PRISM expressions over the trace's variables.  All names are in lower case
 (``hrw_detected``, ``notif_leavewrkb_complied``, ``rngdet_alive``): see
 ``signal_name``.
@@ -33,7 +34,16 @@ from cobot_safety.model import expr as ex
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.verify.held import taken
-from cobot_safety.verify.trace import ACCIDENTS, CYCLE, INCIDENTS, MICRO, REGION, Trace, requested
+from cobot_safety.verify.trace import (
+    ACCIDENTS,
+    CONTROLLER,
+    CYCLE,
+    INCIDENTS,
+    MICRO,
+    REGION,
+    Trace,
+    requested,
+)
 
 PHASE_SIGNALS = {"inactive": ("inact",), "active": ("act", "mit1", "mit2"), "mitigated": ("mit",),
                  "resuming": ("res",), "mishap": ("mis",)}
@@ -96,8 +106,17 @@ def _held(cell: Cell, v: str) -> str:
 
 
 def alive_names(cell: Cell) -> dict[str, str]:
-    """Liveness signal -> the sensor variable it watches."""
-    return {signal_name(s, ALIVE): s for s in sorted({f.detector.sensor for f in cell.factors})}
+    """Liveness signal -> the sensor variable (or CONTROLLER, the safety controller) it watches."""
+    names = {signal_name(s, ALIVE): s for s in sorted({f.detector.sensor for f in cell.factors})}
+    names[signal_name(CONTROLLER, ALIVE)] = CONTROLLER
+    return names
+
+
+def judged_from_first_report(watched: str) -> bool:
+    """The safety controller's liveness counts from its first risk state: how long it takes to start
+    (loading its table) is not its liveness, and on a real cell it starts before or after the recorder.
+    A sensor has the bound from the start."""
+    return watched == CONTROLLER
 
 
 def request_names(cell: Cell) -> dict[str, str]:
@@ -193,6 +212,10 @@ class Signals:
         """Reported within the bound, the start included (a sensor has that long to begin)."""
         reports = self.trace.sensor_reports.get(self.alive[name], [])
         points, last = [(0.0, True)], 0.0
+        if judged_from_first_report(self.alive[name]):
+            if not reports:
+                return points
+            last = reports[0]
         for t in reports:
             if t - last > self.alive_within + 1e-9:
                 points.append((last + self.alive_within, False))

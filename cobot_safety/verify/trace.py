@@ -15,7 +15,8 @@ with other topic names is read with that cell's interface file.  Variables:
 * ``taken_<v>`` per controlled variable, 1 while the device keeps a request it took
   up under a mitigation (``cobot_safety.verify.held``);
 * ``cycle``, 1 once the process controller reports a completed cycle;
-* the times at which each sensor reported (for its liveness).
+* the times at which each sensor, and the safety controller (its risk state,
+  ``controller``), reported: their liveness.
 
 Times are log times (the recorder's clock) relative to the bag's start, so a live bag
 (ROS time) verifies as a lockstep one (sim time from 0); header stamps are not read.
@@ -45,6 +46,7 @@ INCIDENTS = "incidents"  # the incidents so far (RT: an active touch within the 
 PASSIVE = "passive_contacts"  # the passive contacts so far (a robot standing still in a stop mode)
 COUNTERS = {EventClass.ACCIDENT: ACCIDENTS, EventClass.INCIDENT: INCIDENTS, EventClass.PASSIVE: PASSIVE}
 CYCLE = "cycle"  # 1 once a cycle completed
+CONTROLLER = "controller"  # 1 once the safety controller's risk state was heard; its reports are its liveness
 REGION = "hloc"  # a person's true region (the process model's name for the operator's location)
 
 
@@ -108,7 +110,7 @@ class _Recorder:
 def trace_variables(cell: Cell, bindings: dict[str, Binding]) -> set[str]:
     """The names of every variable a trace can have, for checking a properties file's own signals."""
     return ({*bindings, *(requested(v) for v in cell.risk.interface.controlled), *(f.phase for f in cell.factors),
-             *(taken(v) for v in cell.risk.interface.controlled), *COUNTERS.values(), CYCLE, REGION})
+             *(taken(v) for v in cell.risk.interface.controlled), *COUNTERS.values(), CYCLE, REGION, CONTROLLER})
 
 
 class TraceFeed:
@@ -152,13 +154,14 @@ class TraceFeed:
         controlled = cell.risk.interface.controlled
         self.holds = Holds(controlled, self.phase_var.values(), {v: requested(v) for v in controlled})
         self.source.update({var: self.risk for var in self.holds.initial()})  # whether a mitigation is in force
+        self.source[CONTROLLER] = self.risk
         self.rec = _Recorder({**{v: initial[v] for v in bindings}, **self.holds.initial(),
                               **{requested(v): initial[v] for v in cell.risk.interface.controlled},
                               **{p: int(FactorPhase.INACT) for p in self.phase_var.values()},
-                              **{counter: 0 for counter in COUNTERS.values()}, CYCLE: 0},
+                              **{counter: 0 for counter in COUNTERS.values()}, CYCLE: 0, CONTROLLER: 0},
                              keep, listener)
         self.persons: dict[str, _Recorder] = {}
-        self.reports: dict[str, list[float]] = {s: [] for s in self.sensors}
+        self.reports: dict[str, list[float]] = {s: [] for s in (*self.sensors, CONTROLLER)}
         self.events: list[dict[str, Any]] = []
         self.person_listener, self.report_listener = person_listener, report_listener
 
@@ -189,6 +192,11 @@ class TraceFeed:
                 if rec.values[requested(var)][-1][1] != before:
                     new_requests.add(var)
         if topic == self.risk:
+            rec.set(CONTROLLER, t, 1)
+            if self.keep:
+                self.reports[CONTROLLER].append(t)
+            if self.report_listener is not None:
+                self.report_listener(CONTROLLER, t)
             for name, phase in zip(msg.factor_names, msg.phases, strict=True):
                 if name in self.phase_var:
                     rec.set(self.phase_var[name], t, int(phase))

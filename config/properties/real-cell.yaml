@@ -78,6 +78,11 @@ properties:
     description: the lamps report every notification the safety controller requests within the comply bound
     formula: "G((notif_requested -> F[0,{comply}](notif_complied)) & (notif_leavewrkb_requested -> F[0,{comply}](notif_leavewrkb_complied)))"
 
+  # ---- the safety controller itself is alive
+  - name: controller_alive
+    description: the safety controller's risk state is heard at least every alive_within seconds, from its first on
+    formula: "G(controller_alive)"
+
   # ---- the safety controller answers a silent sensor
   - name: sensor_loss_stops
     description: when the laser scanner or the light barrier is silent for alive_within, the safety controller asks for the protective stop within d

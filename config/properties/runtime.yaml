@@ -17,6 +17,7 @@
 #                  reported, until the safety controller asks for another (for safmod, the
 #                  robot's own protective stop is no departure)
 #   <s>_alive      sensor s reported within alive_within
+#   controller_alive  the safety controller's risk state was heard within alive_within, from its first on
 # and over the signals this file defines.  A property's severity is required (the
 # default: a failure fails the run) or incident (its verdict is reported, and a campaign
 # fails on it only with fail_on: [accident, incident]).  Signal names are in lower case: mtl
@@ -128,6 +129,9 @@ properties:
   - name: sensors_alive
     description: the laser scanner and the light barrier report at least every alive_within seconds
     formula: "G(rngdet_alive & lgtbar_alive)"
+  - name: controller_alive
+    description: the safety controller's risk state is heard at least every alive_within seconds, from its first on (a controller that dies shows in the bag)
+    formula: "G(controller_alive)"
   - name: cycle
     description: the production cycle completes
     formula: "F(cycle_completed)"

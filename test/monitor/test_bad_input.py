@@ -44,7 +44,7 @@ def test_the_command_refuses_such_a_file_before_any_bag(tmp_path, capsys) -> Non
 
 
 def test_every_shipped_property_is_online(shipped) -> None:
-    assert len(Monitor(shipped).online) == len(shipped.properties.properties) == 26
+    assert len(Monitor(shipped).online) == len(shipped.properties.properties) == 27
 
 
 def test_a_topic_of_another_type_is_refused_as_the_verifier_refuses_it(tmp_path, shipped, capsys) -> None:

@@ -45,6 +45,7 @@ class Story:
     light_barrier_until: float | None = None  # the light barrier stops reporting after this
     stop_at: float | None = None  # the safety controller asks for the protective stop here
     robot_idle: bool = False  # the mitigation also asks the robot to idle, and the robot does
+    controller_until: float | None = None  # the safety controller's risk state stops after this (it dies)
     robot_works_at: float | None = None  # the robot reports working again here (with robot_idle: a departure)
     cycle_at: float | None = 8.0
     end: float = 8.5
@@ -159,10 +160,24 @@ def events(story: Story, interface: Path | None = None) -> _Events:
         ev.add(story.accident_at, Device.ACCIDENTS, kind=int(story.accident_kind), factor="HRW",
                bodies=["robot", "operator"], relative_speed=story.accident_speed,
                safety_mode=int(story.accident_mode), description="planted")
+    _heartbeats(ev, story)
     ev.add(0.0, Device.PROCESS_STATUS, action="start")
     if story.cycle_at is not None:
         ev.add(story.cycle_at, Device.PROCESS_STATUS, action="done", cycles_completed=1, cycle_completed=True)
     return ev
+
+
+def _heartbeats(ev: _Events, story: Story) -> None:
+    """The controller publishes its risk state every step, as the twin's does: each step's carries the
+    phases that hold after that time's changes (added after them, so the stable sort keeps them last)."""
+    changes = [(t, msg) for t, key, msg in ev.events if key == Device.RISK_STATE]
+    until = story.end if story.controller_until is None else story.controller_until
+    if story.controller_until is not None:  # it died: nothing of it after its last heartbeat
+        ev.events = [e for e in ev.events if e[1] != Device.RISK_STATE or e[0] <= until + 1e-9]
+    for i in range(round(until / SENSOR_PERIOD) + 1):
+        t = round(i * SENSOR_PERIOD, 6)
+        last = [msg for at, msg in changes if at <= t + 1e-9][-1]
+        ev.add(t, Device.RISK_STATE, factor_names=list(last.factor_names), phases=list(last.phases))
 
 
 def write(path: Path, story: Story, storage: str = "mcap", interface: Path | None = None) -> Path:

@@ -26,6 +26,7 @@ FAULTS = {
     "mode request never complied with": ({"mode_complies": False}, {"mode_compliance": ("FAIL", 3.4)}),
     "lamp request never complied with": ({"lamp_complies": False}, {"notification_compliance": ("FAIL", 3.4)}),
     "light barrier falls silent": ({"light_barrier_until": 6.0}, {"sensors_alive": ("FAIL", 6.6)}),  # + alive_within
+    "the safety controller dies": ({"controller_until": 6.0}, {"controller_alive": ("FAIL", 6.6)}),
     "cycle never completes": ({"cycle_at": None}, {"cycle": ("INCONCLUSIVE", None)}),
 }
 
