@@ -15,6 +15,7 @@ old world survives the reset, so a scene on a kept connection is a fresh one.
 
 from __future__ import annotations
 
+import atexit
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -40,6 +41,13 @@ class Rays:
 
 
 _IDLE_CLIENTS: list[int] = []  # emptied DIRECT connections of closed scenes, for the next ones
+
+
+@atexit.register
+def _disconnect_idle() -> None:
+    """A node's process ends with no connection left open, as it did when a scene disconnected on close."""
+    while _IDLE_CLIENTS:
+        pb.disconnect(physicsClientId=_IDLE_CLIENTS.pop())
 
 
 class Scene:

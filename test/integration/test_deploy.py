@@ -180,7 +180,7 @@ def test_deploy_decides_on_the_first_intrusion_and_leaves_a_complete_bag(tmp_pat
     props = ["--props", str(_cell_properties_file()), "--interface", str(interface)]
     later = subprocess.run([sys.executable, "-m", "cobot_safety.verify", str(bag), *props,
                             "--remap", "cell/light_barrier:=plc/curtain"], capture_output=True, text=True, timeout=60)
-    assert later.returncode == 0 and ": PASS (11 properties" in later.stdout, later.stdout + later.stderr
+    assert later.returncode == 0 and f": PASS ({len(cell)} properties" in later.stdout, later.stdout + later.stderr
     unmapped = subprocess.run([sys.executable, "-m", "cobot_safety.verify", str(bag), *props], capture_output=True,
                               text=True, timeout=60)
     assert unmapped.returncode == 2 and "the bag has no topic /cell/light_barrier" in unmapped.stderr, unmapped.stderr
