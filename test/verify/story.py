@@ -46,6 +46,7 @@ class Story:
     stop_at: float | None = None  # the safety controller asks for the protective stop here
     robot_idle: bool = False  # the mitigation also asks the robot to idle, and the robot does
     controller_until: float | None = None  # the safety controller's risk state stops after this (it dies)
+    controller_from: float = 0.0  # its first risk state comes here (a slow start-up)
     robot_works_at: float | None = None  # the robot reports working again here (with robot_idle: a departure)
     cycle_at: float | None = 8.0
     end: float = 8.5
@@ -174,7 +175,8 @@ def _heartbeats(ev: _Events, story: Story) -> None:
     until = story.end if story.controller_until is None else story.controller_until
     if story.controller_until is not None:  # it died: nothing of it after its last heartbeat
         ev.events = [e for e in ev.events if e[1] != Device.RISK_STATE or e[0] <= until + 1e-9]
-    for i in range(round(until / SENSOR_PERIOD) + 1):
+    ev.events = [e for e in ev.events if e[1] != Device.RISK_STATE or e[0] >= story.controller_from - 1e-9]
+    for i in range(round(story.controller_from / SENSOR_PERIOD), round(until / SENSOR_PERIOD) + 1):
         t = round(i * SENSOR_PERIOD, 6)
         last = [msg for at, msg in changes if at <= t + 1e-9][-1]
         ev.add(t, Device.RISK_STATE, factor_names=list(last.factor_names), phases=list(last.phases))

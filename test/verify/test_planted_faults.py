@@ -80,3 +80,11 @@ def test_a_factor_property_names_its_factor_and_shows_the_signals_around_the_vio
     assert 3.0 in times and times[0] < 3.0 < times[-1]
     at = next(row for row in v.context if row["t"] == 3.0)["signals"]
     assert at == {"hrw_detected": 1, "hrw_inactive": 1, "hrw_active": 0}
+
+
+def test_a_controller_that_starts_late_is_alive_from_its_first_risk_state(story_bag, shipped) -> None:
+    """Its start-up (loading its table) is not its liveness; a sensor has the bound from the start."""
+    result = verify(story_bag(controller_from=2.0), shipped)
+    assert _not_passed(result) == {}
+    late = verify(story_bag("late", controller_from=2.0, controller_until=4.0), shipped)
+    assert _not_passed(late)["controller_alive"] == ("FAIL", pytest.approx(4.6, abs=1e-3))
