@@ -15,11 +15,13 @@ from dataclasses import dataclass
 from typing import Any
 
 from cobot_safety.encodings import EventClass
+from cobot_safety.verify.trace import COUNTERS
 
 Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile
 PER = 1000  # rates are given per this many tests
-# the RunSummary figure that lists each class's events
-FIGURE = {EventClass.ACCIDENT: "accidents", EventClass.INCIDENT: "incidents", EventClass.PASSIVE: "passive_contacts"}
+# the RunSummary figure that lists each class's events: named as the trace's counters (test_encodings checks
+# that RunSummary has each)
+FIGURE = COUNTERS
 
 
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:

@@ -33,7 +33,7 @@ from cobot_safety.encodings import EventClass
 from cobot_safety.model.cell import Cell
 from cobot_safety.model.names import SAFETY_MODE
 from cobot_safety.run.summary import RunSummary
-from cobot_safety.verify.properties import Severity
+from cobot_safety.verify.check import required
 from cobot_safety.verify.trace import Trace
 
 RUN_MODULE = ("-m", "cobot_safety.run_graph")
@@ -144,7 +144,7 @@ def fails(prop: dict[str, Any], fail_on: Sequence[str]) -> bool:
     property that failed where the campaign fails on incidents (otherwise it is counted, not failed)."""
     if prop["verdict"] == "PASS":
         return False
-    return prop.get("severity", Severity.REQUIRED.value) == Severity.REQUIRED.value or EventClass.INCIDENT.value in fail_on
+    return required(prop) or EventClass.INCIDENT.value in fail_on
 
 
 def _execute(argv: list[str]) -> tuple[int, RunSummary | None]:

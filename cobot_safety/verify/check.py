@@ -55,15 +55,16 @@ def with_severity(verdict: Verdict, prop: Property) -> Verdict:
     return replace(verdict, severity=prop.severity.value)
 
 
+def required(v: Verdict | dict[str, Any]) -> bool:
+    """Whether a verdict (an object, or its JSON) is of a required property: an older one has no severity."""
+    severity = v.get("severity") if isinstance(v, dict) else v.severity
+    return (severity or Severity.REQUIRED.value) == Severity.REQUIRED.value
+
+
 def overall(verdicts: Iterable[Verdict | dict[str, Any]]) -> str:
     """A bag's (or a stream's) verdict: the worst of its required properties' (a FAIL of an incident
-    property is counted, not failed).  Verdicts come as objects or as their JSON (an older one has no
-    severity: required)."""
-    found = set()
-    for v in verdicts:
-        verdict, severity = (v["verdict"], v.get("severity")) if isinstance(v, dict) else (v.verdict, v.severity)
-        if (severity or Severity.REQUIRED.value) == Severity.REQUIRED.value:
-            found.add(verdict)
+    property is counted, not failed).  Verdicts come as objects or as their JSON."""
+    found = {v["verdict"] if isinstance(v, dict) else v.verdict for v in verdicts if required(v)}
     return next((v for v in ORDER if v in found), "PASS")
 
 

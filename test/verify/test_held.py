@@ -18,10 +18,10 @@ import pytest
 from cobot_safety.encodings import Activity, SafetyMode
 from cobot_safety.interface.topics import Channel
 from cobot_safety.monitor.replay import replay
-from cobot_safety.record.bags import custom_data, log_origin, typestore
+from cobot_safety.record.bags import log_origin
 from cobot_safety.verify.run import verify
 
-NS = 1_000_000_000
+from .bag_rewrite import NS, copied
 
 
 @pytest.fixture(scope="module")
@@ -52,18 +52,10 @@ def _spans(points: list[tuple[float, int]]) -> set[tuple[float, int]]:
 def plant(src: Path, dst: Path, channel: Channel, at: float, **fields: object) -> Path:
     """The bag again, with one more message on ``channel``'s topic at ``at`` seconds: the topic's last
     message before ``at`` with ``fields`` changed and its stamp moved there (rosbags alone)."""
-    from rosbags.rosbag2 import Reader, StoragePlugin, Writer
-
     from cobot_safety.verify.run import shipped_plan
 
     topic = shipped_plan().topics[channel].absolute
-    store = typestore()
-    with Reader(src) as reader, Writer(dst, version=9, storage_plugin=StoragePlugin.MCAP) as writer:
-        for key, value in custom_data(src).items():
-            writer.set_custom_data(key, value)
-        connections = {c.id: writer.add_connection(c.topic, c.msgtype, typestore=store,
-                                                   offered_qos_profiles=c.ext.offered_qos_profiles)
-                       for c in reader.connections}
+    with copied(src, dst) as (reader, writer, connections, store):
         when = log_origin(reader) + round(at * NS)
         template, planted, types = None, False, {c.id: c.msgtype for c in reader.connections}
         for c, log_ns, raw in reader.messages():
